@@ -33,8 +33,7 @@ struct prepared {
   static mission::hybrid_setup<Vehicle, atmosphere::us76> make_setup(const direct_problem& p,
                                                                      const typename direct_problem::variables& xo,
                                                                      std::size_t coast_phase) {
-    const Vehicle at = p.vehicle_at(xo);
-    return {at, p.environment(), p.target(), p.pitch_at(at, xo), coast_phase, {}};
+    return mission::make_hybrid_setup(p, xo, coast_phase);
   }
 };
 

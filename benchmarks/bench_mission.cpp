@@ -66,10 +66,10 @@ struct injection_speed_problem {
   bool evaluate(const lvtraj::optimize::vector<2>& x, double& f, lvtraj::optimize::vector<0>&) const {
     problem<F>::variables z;
     z << vls1::paper_payload, vls1::paper_coast, x[0], x[1], -0.08 * deg;
-    const auto res = p->fly(z);
+    const auto plan = *p->plan_at(z);
+    const auto res = p->fly(plan);
     if (!res.ok()) return false;
-    const auto r = lvtraj::mission::injection_residuals<F>(res.final_state, res.final_time, p->target(),
-                                                           p->environment().planet);
+    const auto r = p->residuals(plan, res);
     f = std::abs(r[2]);
     return true;
   }

@@ -52,9 +52,7 @@ outcome run(const std::string& name, Vehicle v, std::size_t coast_phase, double 
   typename P::variables x0;
   x0 << payload_guess, coast_guess, 72.57 * deg, 31.47 * deg, -0.08 * deg;
   const auto direct = mission::maximise_payload(direct_problem, x0);
-  const Vehicle at = direct_problem.vehicle_at(direct.x);
-  const mission::hybrid_setup<Vehicle, atmosphere::us76> setup{at, direct_problem.environment(), direct_problem.target(),
-                                                              direct_problem.pitch_at(at, direct.x), coast_phase, {}};
+  const auto setup = mission::make_hybrid_setup(direct_problem, direct.x, coast_phase);
   const bool tty = isatty(fileno(stderr)) != 0;  // a progress line only on a terminal
   const auto h = mission::hybrid_method<F, CoastIndex>(setup, s.hybrid, [&](int it, double best, double viol) {
     if (tty && it % 10 == 0)

@@ -8,6 +8,7 @@
 #include "lvtraj/atmosphere/exponential.hpp"
 #include "lvtraj/atmosphere/us76.hpp"
 #include "lvtraj/atmosphere/vacuum.hpp"
+#include "lvtraj/earth/sidereal.hpp"
 #include "lvtraj/earth/site.hpp"
 #include "lvtraj/earth/spherical.hpp"
 #include "lvtraj/aero/drag.hpp"
@@ -38,9 +39,15 @@
 #include "lvtraj/optimize/gradient_projection.hpp"
 #include "lvtraj/optimize/pso.hpp"
 
-#include "lvtraj/mission/circular_orbit.hpp"
+#include "lvtraj/mission/concepts.hpp"
+#include "lvtraj/mission/controls.hpp"
 #include "lvtraj/mission/hybrid.hpp"
 #include "lvtraj/mission/max_payload.hpp"
+#include "lvtraj/mission/objectives.hpp"
+#include "lvtraj/mission/problem.hpp"
+#include "lvtraj/mission/solve.hpp"
+#include "lvtraj/mission/start.hpp"
+#include "lvtraj/mission/targets.hpp"
 
 #include "lvtraj/io/trajectory_csv.hpp"
 

@@ -25,8 +25,7 @@ struct direct_then_hybrid {
   direct_then_hybrid(Vehicle v, std::size_t coast_phase, double payload_guess, double coast_guess)
       : direct_problem(std::move(v), vls1::environment(), {500e3}, vls1::vertical_rise),
         direct(mission::maximise_payload(direct_problem, start(payload_guess, coast_guess))),
-        setup{direct_problem.vehicle_at(direct.x), direct_problem.environment(), direct_problem.target(),
-              direct_problem.pitch_at(direct_problem.vehicle_at(direct.x), direct.x), coast_phase, {}} {}
+        setup(mission::make_hybrid_setup(direct_problem, direct.x, coast_phase)) {}
 
   static typename problem::variables start(double payload, double coast) {
     typename problem::variables x;

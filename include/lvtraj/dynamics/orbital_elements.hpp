@@ -61,4 +61,18 @@ struct orbital_elements {
   return o;
 }
 
+/// Inertial position and velocity on an orbit (Vallado Algorithm 10 "COE2RV"): from a, e, i, RAAN, argument of
+/// perigee and true anomaly (the perigee and apogee altitudes are ignored); e < 1. Mass 0.
+[[nodiscard]] inline cartesian_state state_of(const orbital_elements& o, const earth::spherical& e) {
+  const double p = o.semi_major_axis * (1 - o.eccentricity * o.eccentricity);  // semi-latus rectum
+  const double cn = std::cos(o.true_anomaly), sn = std::sin(o.true_anomaly);
+  const double r = p / (1 + o.eccentricity * cn);
+  const double k = std::sqrt(e.mu() / p);
+  const double cO = std::cos(o.raan), sO = std::sin(o.raan), cw = std::cos(o.arg_perigee), sw = std::sin(o.arg_perigee);
+  const double ci = std::cos(o.inclination), si = std::sin(o.inclination);
+  const Eigen::Vector3d P(cO * cw - sO * sw * ci, sO * cw + cO * sw * ci, sw * si);    // perifocal axes (Eq. 2-94)
+  const Eigen::Vector3d Q(-cO * sw - sO * cw * ci, -sO * sw + cO * cw * ci, cw * si);
+  return {r * (cn * P + sn * Q), k * (-sn * P + (o.eccentricity + cn) * Q), 0.0};
+}
+
 }  // namespace lvtraj::dynamics

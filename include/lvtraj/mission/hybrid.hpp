@@ -27,8 +27,8 @@
 
 #include "lvtraj/control/costate_free.hpp"
 #include "lvtraj/control/polynomial_pitch.hpp"
-#include "lvtraj/mission/circular_orbit.hpp"
-#include "lvtraj/mission/max_payload.hpp"  // noise_based_options
+#include "lvtraj/mission/problem.hpp"
+#include "lvtraj/mission/solve.hpp"  // noise_based_options
 #include "lvtraj/optimize/feasibility.hpp"
 #include "lvtraj/optimize/gradient_projection.hpp"
 #include "lvtraj/optimize/pso.hpp"
@@ -48,6 +48,15 @@ struct hybrid_setup {
   simulate::options flight{};
 };
 
+/// The hybrid setup at a direct-method optimum x of `direct` (a max_payload_problem): its vehicle and pitch program.
+template <class DirectProblem>
+[[nodiscard]] auto make_hybrid_setup(const DirectProblem& direct, const typename DirectProblem::variables& x,
+                                     std::size_t coast_phase) {
+  auto plan = *direct.plan_at(x);  // from the pad: always exists
+  return hybrid_setup<typename DirectProblem::vehicle_type, typename DirectProblem::environment_type::atmosphere_type>{
+      std::move(plan.vehicle), direct.environment(), direct.target(), plan.steering, coast_phase, direct.flight_options()};
+}
+
 /// Bounds of the vacuum part's parameters (SI).
 struct hybrid_bounds {
   double beta0_min = -10.0 * units::deg, beta0_max = 40.0 * units::deg;
@@ -57,151 +66,73 @@ struct hybrid_bounds {
   double payload_min = 0.0, payload_max = 1e5;
 };
 
-namespace detail {
-
-/// The costate-free law with the scaled zhat_0 at the state of `ic` (r_0, horizontal inertial speed v_0).
-[[nodiscard]] inline control::costate_free law_at(const simulate::initial_condition& ic, double beta0, double zhat0) {
-  const Eigen::Vector3d& R = ic.state.position;
-  const double r0 = R.norm();
-  const double u0 = ic.state.velocity.dot(R) / r0;
-  const double v0 = std::sqrt(std::max(0.0, ic.state.velocity.squaredNorm() - u0 * u0));
-  return control::costate_free::from_scaled(beta0, zhat0, r0, v0);
-}
-
-/// The coast-start state from the lower flight's events: the jettison that ends the atmospheric part.
-template <class Result>
-[[nodiscard]] simulate::initial_condition resume_from(const Result& lower, std::size_t coast_phase) {
-  const auto& last = lower.events()[lower.events().size() - 2];
-  simulate::initial_condition ic{last.t, last.inertial, coast_phase};
-  ic.state.mass = last.mass_after;
-  return ic;
-}
-
-/// The state at the start of the coast, reached by the direct method's pitch program.
-template <class Formulation, class Vehicle, class Atmosphere>
-[[nodiscard]] std::optional<simulate::initial_condition> coast_start(const hybrid_setup<Vehicle, Atmosphere>& s, const Vehicle& v) {
-  simulate::options o = s.flight;
-  o.phase_limit = s.coast_phase;
-  const auto lower = simulate::fly<Formulation>(v, s.env, s.direct_pitch, o);
-  if (!lower.ok()) return std::nullopt;
-  return resume_from(lower, s.coast_phase);
-}
-
-/// Flies the vacuum part from `ic` under the costate-free law; returns false if it did not reach its end.
-template <class Formulation, class Vehicle, class Atmosphere>
-bool fly_vacuum_part(const hybrid_setup<Vehicle, Atmosphere>& s, const Vehicle& v, const simulate::initial_condition& ic,
-                     double beta0, double zhat0, double& final_mass, std::array<double, 3>& residuals) {
-  const auto upper = simulate::fly<Formulation>(v, s.env, law_at(ic, beta0, zhat0), s.flight, ic);
-  if (!upper.ok()) return false;
-  final_mass = upper.final_inertial.mass;
-  residuals = injection_residuals<Formulation>(upper.final_state, upper.final_time, s.target, s.env.planet);
-  return true;
-}
-
-}  // namespace detail
-
-/// Mode (i): payload fixed; x = [beta_0, zhat_0, t_coast, T]; minimise the propellant used after the coast start.
+/// Mode (i): payload fixed; x = [beta_0, zhat_0, t_coast, T]; minimise the propellant used after the coast start
+/// (maximum final mass), flown from the coast start of that payload (computed once).
 template <class Formulation, class Vehicle, class Atmosphere, std::size_t CoastIndex>
-class min_propellant_problem {
+using min_propellant_base =
+    trajectory_problem<Formulation, Vehicle, Atmosphere,
+                       controls<costate_free_program, coast_variable<CoastIndex>, final_burn_variable<Vehicle::num_elements - 1>>,
+                       circular_orbit, maximum_final_mass, from_state>;
+
+template <class Formulation, class Vehicle, class Atmosphere, std::size_t CoastIndex>
+class min_propellant_problem : public min_propellant_base<Formulation, Vehicle, Atmosphere, CoastIndex> {
+  using base = min_propellant_base<Formulation, Vehicle, Atmosphere, CoastIndex>;
+  using final_burn = final_burn_variable<Vehicle::num_elements - 1>;
+
  public:
-  static constexpr int num_variables = 4;
-  static constexpr int num_constraints = 3;
-  using variables = optimize::vector<4>;
-  using constraints = optimize::vector<3>;
-
+  using typename base::variables;
   min_propellant_problem(const hybrid_setup<Vehicle, Atmosphere>& setup, double payload, const hybrid_bounds& b = {})
-      : setup_(setup), vehicle_(setup.vehicle), bounds_(b) {
-    vehicle_.payload_mass = payload;
-    full_burn_ = vehicle::final_burn_time(vehicle_.template element<Vehicle::num_elements - 1>());
-    direct_coast_ = vehicle::coast_duration(vehicle_.template element<CoastIndex>());
-    const auto ic = detail::coast_start<Formulation>(setup_, vehicle_);
-    if (!ic) throw invalid_input("hybrid.payload", payload, "a payload with which the atmospheric part flies");
-    start_ = *ic;
-  }
-  [[nodiscard]] variables lower_bounds() const {
-    return {bounds_.beta0_min, bounds_.zhat0_min, std::max(0.0, direct_coast_ - bounds_.coast_window),
-            bounds_.burn_fraction_min * full_burn_};
-  }
-  [[nodiscard]] variables upper_bounds() const {
-    return {bounds_.beta0_max, bounds_.zhat0_max, direct_coast_ + bounds_.coast_window, full_burn_};
-  }
+      : base(with_payload(setup.vehicle, payload), setup.env, hybrid_controls(setup, b), setup.target, maximum_final_mass{},
+             setup.flight, from_state{coast_start(setup, payload)}) {}
 
-  [[nodiscard]] Vehicle vehicle_at(const variables& x) const {
-    Vehicle v = vehicle_;
-    vehicle::coast_duration(v.template element<CoastIndex>()) = x[2];
-    vehicle::set_final_burn_time(v.template element<Vehicle::num_elements - 1>(), x[3]);
+  /// Propellant left unburnt at T [kg].
+  [[nodiscard]] double margin(const variables& x) const { return final_burn::margin(this->vehicle_at(x)); }
+  [[nodiscard]] double full_burn() const { return vehicle::final_burn_time(this->model().template element<Vehicle::num_elements - 1>()); }
+  [[nodiscard]] const simulate::initial_condition& coast_start() const noexcept { return this->start_policy().at; }
+  [[nodiscard]] double payload() const noexcept { return this->model().payload_mass; }
+
+ private:
+  static Vehicle with_payload(Vehicle v, double payload) {
+    v.payload_mass = payload;
     return v;
   }
-  bool evaluate(const variables& x, double& f, constraints& c) const {
-    double m_final = 0.0;
-    std::array<double, 3> r{};
-    if (!detail::fly_vacuum_part<Formulation>(setup_, vehicle_at(x), start_, x[0], x[1], m_final, r)) return false;
-    // propellant used after the coast start = mass flow * T (the mass is exact: constant flow)
-    f = start_.state.mass - m_final;
-    c << r[0], r[1], r[2];
-    return true;
+  static simulate::initial_condition coast_start(const hybrid_setup<Vehicle, Atmosphere>& s, double payload) {
+    const auto start = after_lower_flight<control::polynomial_pitch>{s.direct_pitch, s.coast_phase}.template start<Formulation>(
+        with_payload(s.vehicle, payload), s.env, s.flight);
+    if (!start.ok) throw invalid_input("hybrid.payload", payload, "a payload with which the atmospheric part flies");
+    return *start.at;
   }
-  /// Propellant left unburnt at T [kg].
-  [[nodiscard]] double margin(const variables& x) const {
-    const auto& last = vehicle_.template element<Vehicle::num_elements - 1>();
-    return (full_burn_ - x[3]) * final_mass_flow(last);
+  static auto hybrid_controls(const hybrid_setup<Vehicle, Atmosphere>& s, const hybrid_bounds& b) {
+    const double coast = vehicle::coast_duration(Vehicle(s.vehicle).template element<CoastIndex>());
+    return typename base::controls_type(costate_free_program{{b.beta0_min, b.zhat0_min}, {b.beta0_max, b.zhat0_max}},
+                                        coast_variable<CoastIndex>{std::max(0.0, coast - b.coast_window), coast + b.coast_window},
+                                        final_burn{b.burn_fraction_min});
   }
-  [[nodiscard]] double full_burn() const noexcept { return full_burn_; }
-  [[nodiscard]] const simulate::initial_condition& coast_start() const noexcept { return start_; }
-  [[nodiscard]] double payload() const noexcept { return vehicle_.payload_mass; }
-
- private:
-  template <class Stage>
-  static double final_mass_flow(const vehicle::burn<Stage>& e) { return e.stage.engine.mass_flow; }
-  template <class Stage>
-  static double final_mass_flow(const vehicle::restart<Stage>& e) { return e.second_burn_propellant() / e.second_burn_time; }
-
-  const hybrid_setup<Vehicle, Atmosphere>& setup_;
-  Vehicle vehicle_;
-  hybrid_bounds bounds_;
-  double full_burn_ = 0.0, direct_coast_ = 0.0;
-  simulate::initial_condition start_{};
 };
 
-/// Mode (ii): final burn to depletion; x = [payload, beta_0, zhat_0, t_coast]; maximise the payload.
+/// Mode (ii): final burn to depletion; x = [payload, beta_0, zhat_0, t_coast]; maximise the payload. The payload
+/// changes the atmospheric flight, which is flown again (with the direct pitch program) in every evaluation.
 template <class Formulation, class Vehicle, class Atmosphere, std::size_t CoastIndex>
-class max_payload_depletion_problem {
+using max_payload_depletion_base =
+    trajectory_problem<Formulation, Vehicle, Atmosphere, controls<payload_variable, costate_free_program, coast_variable<CoastIndex>>,
+                       circular_orbit, maximum_payload, after_lower_flight<control::polynomial_pitch>>;
+
+template <class Formulation, class Vehicle, class Atmosphere, std::size_t CoastIndex>
+class max_payload_depletion_problem : public max_payload_depletion_base<Formulation, Vehicle, Atmosphere, CoastIndex> {
+  using base = max_payload_depletion_base<Formulation, Vehicle, Atmosphere, CoastIndex>;
+
  public:
-  static constexpr int num_variables = 4;
-  static constexpr int num_constraints = 3;
-  using variables = optimize::vector<4>;
-  using constraints = optimize::vector<3>;
-
   explicit max_payload_depletion_problem(const hybrid_setup<Vehicle, Atmosphere>& setup, const hybrid_bounds& b = {})
-      : setup_(setup), bounds_(b) {
-    Vehicle v = setup.vehicle;
-    direct_coast_ = vehicle::coast_duration(v.template element<CoastIndex>());
-  }
-  [[nodiscard]] variables lower_bounds() const {
-    return {bounds_.payload_min, bounds_.beta0_min, bounds_.zhat0_min, std::max(0.0, direct_coast_ - bounds_.coast_window)};
-  }
-  [[nodiscard]] variables upper_bounds() const {
-    return {bounds_.payload_max, bounds_.beta0_max, bounds_.zhat0_max, direct_coast_ + bounds_.coast_window};
-  }
-
-  bool evaluate(const variables& x, double& f, constraints& c) const {
-    Vehicle v = setup_.vehicle;
-    v.payload_mass = x[0];
-    vehicle::coast_duration(v.template element<CoastIndex>()) = x[3];
-    const auto ic = detail::coast_start<Formulation>(setup_, v);
-    if (!ic) return false;
-    double m_final = 0.0;
-    std::array<double, 3> r{};
-    if (!detail::fly_vacuum_part<Formulation>(setup_, v, *ic, x[1], x[2], m_final, r)) return false;
-    f = -x[0];
-    c << r[0], r[1], r[2];
-    return true;
-  }
+      : base(setup.vehicle, setup.env, hybrid_controls(setup, b), setup.target, maximum_payload{}, setup.flight,
+             after_lower_flight<control::polynomial_pitch>{setup.direct_pitch, setup.coast_phase}) {}
 
  private:
-  const hybrid_setup<Vehicle, Atmosphere>& setup_;
-  hybrid_bounds bounds_;
-  double direct_coast_ = 0.0;
+  static auto hybrid_controls(const hybrid_setup<Vehicle, Atmosphere>& s, const hybrid_bounds& b) {
+    const double coast = vehicle::coast_duration(Vehicle(s.vehicle).template element<CoastIndex>());
+    return typename base::controls_type(payload_variable{b.payload_min, b.payload_max},
+                                        costate_free_program{{b.beta0_min, b.zhat0_min}, {b.beta0_max, b.zhat0_max}},
+                                        coast_variable<CoastIndex>{std::max(0.0, coast - b.coast_window), coast + b.coast_window});
+  }
 };
 
 /// The two flights of a hybrid trajectory (the atmospheric part with the direct pitch program, then the vacuum
@@ -216,8 +147,8 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
   simulate::options lower_options = o;
   lower_options.phase_limit = setup.coast_phase;
   auto lower = simulate::fly<Formulation>(v, setup.env, setup.direct_pitch, lower_options);
-  const auto ic = detail::resume_from(lower, setup.coast_phase);
-  auto upper = simulate::fly<Formulation>(v, setup.env, detail::law_at(ic, x[1], x[2]), o, ic);
+  const auto ic = resume_after(lower, setup.coast_phase);
+  auto upper = simulate::fly<Formulation>(v, setup.env, costate_free_program::law_at(ic, x[1], x[2]), o, ic);
   return std::make_pair(std::move(lower), std::move(upper));
 }
 
@@ -277,11 +208,11 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
   so.constraint_tolerance = 1e-3;  // 1 m, 0.01 m/s: PSO's job is the basin, the polish meets the constraints
   out.swarm = optimize::particle_swarm<P1>(so).solve(p1, progress);
   const typename P1::variables scale1{0.1, 0.1, 100.0, 10.0};
-  const auto o1 = noise_based_options<P1>(scale1, 10.0, rtol);
+  const auto o1 = noise_based_options<P1>(scale1, p1.residual_scales(), 10.0, rtol);
   // Onto the constraints first (Newton shooting), then minimise the propellant from there.
   using F1 = optimize::feasibility_problem<P1>;
   const F1 f1(p1);
-  auto of = noise_based_options<F1>(scale1, 1.0, rtol);
+  auto of = noise_based_options<F1>(scale1, p1.residual_scales(), 1.0, rtol);
   const auto onto = optimize::gradient_projection<F1>(f1, of).solve(out.swarm.x);
   out.mode_i = optimize::gradient_projection<P1>(p1, o1).solve(onto.x);
   out.margin = p1.margin(out.mode_i.x);
@@ -291,7 +222,7 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
   // Mode (ii), polished from mode (i)'s solution (the payload starts at the direct one).
   const P2 p2(setup, opt.bounds);
   typename P2::variables x2{out.direct_payload, out.mode_i.x[0], out.mode_i.x[1], out.mode_i.x[2]};
-  auto o2 = noise_based_options<P2>(typename P2::variables{100.0, 0.1, 0.1, 100.0}, 100.0, rtol);
+  auto o2 = noise_based_options<P2>(typename P2::variables{100.0, 0.1, 0.1, 100.0}, p2.residual_scales(), 100.0, rtol);
   // Its evaluations include the atmospheric flight (the payload changes it), whose step-sequence noise puts a
   // floor under ||P g|| near 1e-3 (measured on VLS-Alfa: the polish stalls at 7e-4 to 8e-4 otherwise); the
   // payload it leaves on the table there is second order (< 0.02 kg against mode (i), measured).

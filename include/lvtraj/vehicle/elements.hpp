@@ -25,7 +25,7 @@ namespace lvtraj::vehicle {
 namespace hana = boost::hana;
 
 /// What ends a sub-phase.
-enum class event_kind { liftoff, resume, ignition, burnout, coast_end, fairing_jettison, injection, ground_impact };
+enum class event_kind { liftoff, resume, ignition, burnout, cutoff, coast_end, fairing_jettison, injection, ground_impact };
 
 [[nodiscard]] constexpr const char* to_string(event_kind k) noexcept {
   switch (k) {
@@ -33,6 +33,7 @@ enum class event_kind { liftoff, resume, ignition, burnout, coast_end, fairing_j
     case event_kind::resume: return "resume";
     case event_kind::ignition: return "ignition";
     case event_kind::burnout: return "burnout";
+    case event_kind::cutoff: return "cutoff";
     case event_kind::coast_end: return "coast end";
     case event_kind::fairing_jettison: return "fairing jettison";
     case event_kind::injection: return "injection";
@@ -61,6 +62,15 @@ struct thrust_state {
   [[nodiscard]] bool burning() const noexcept { return mass_flow > 0.0; }
 };
 
+namespace detail {
+/// A cut-off time must lie in (0, t_depletion]: beyond depletion there is no propellant to burn.
+inline void check_cutoff(const label& who, double t, double depletion) {
+  check::finite(who, t);
+  if (!(t > 0.0 && t <= depletion))
+    throw invalid_input(who.str(), t, "> 0 and <= the stage's burn time to depletion, " + std::to_string(depletion) + " s");
+}
+}  // namespace detail
+
 /// One sub-phase: its duration, propulsion, the configuration's aerodynamics and what happens at its end.
 template <class Aero>
 struct phase {
@@ -72,20 +82,35 @@ struct phase {
   int member;         ///< which stage of the element the end event concerns (0 for single-stage elements)
 };
 
-/// A serial stage: ignites when the previous element ends, burns to depletion, then its dry mass is jettisoned.
+/// A serial stage: ignites when the previous element ends, burns to depletion (or to its engine cut-off), then its
+/// dry mass (and any unburnt propellant) is jettisoned.
 template <class Stage>
 struct burn {
   using stage_type = Stage;
   static constexpr std::size_t max_phases = 1;
   Stage stage;
+  /// [s] engine cut-off this long after ignition (guidance shutdown: the fixed-payload objective's free final burn
+  /// time); 0: burn to depletion. The unburnt propellant stays in the stage as propellant (the margin) and is
+  /// jettisoned with it; the dry mass stays what the stage says. Set it with set_final_burn_time().
+  double cutoff = 0.0;
 
   [[nodiscard]] double mass() const noexcept { return stage.mass(); }
-  void validate(const label& who) const { stage.validate(who); }
+  /// [s] how long the engine burns: to cut-off, or to depletion.
+  [[nodiscard]] double burn_duration() const noexcept { return cutoff > 0.0 ? cutoff : stage.burn_time(); }
+  /// [kg] propellant left in the stage at cut-off (0 when burnt to depletion).
+  [[nodiscard]] double unburnt_propellant() const noexcept {
+    return cutoff > 0.0 ? stage.propellant_mass() - stage.engine.mass_flow * cutoff : 0.0;
+  }
+  void validate(const label& who) const {
+    stage.validate(who);
+    if (cutoff != 0.0) detail::check_cutoff(who / "final_burn_time", cutoff, stage.burn_time());
+  }
   template <class Emit>
   void for_each_phase(Emit&& emit) const {
     thrust_state th;
     th.add(stage.engine);
-    emit(phase<typename Stage::aero_type>{stage.burn_time(), th, &stage.aero, stage.dry_mass(), event_kind::burnout, 0});
+    emit(phase<typename Stage::aero_type>{burn_duration(), th, &stage.aero, stage.dry_mass() + unburnt_propellant(),
+                                          cutoff > 0.0 ? event_kind::cutoff : event_kind::burnout, 0});
   }
 };
 
@@ -200,6 +225,7 @@ struct parallel {
 
 /// A restartable (liquid) stage: a first burn, a coast, a second burn; its dry mass is dropped once, after the
 /// second burn. Each burn has its own propellant load and burn time (its own mass flow); the Isp is the engine's.
+/// The second burn may be cut off early (`cutoff`, as for burn<>): its unburnt propellant stays in the stage.
 template <class Stage>
 struct restart {
   static_assert(Stage::engine_kind::restartable, "only a stage with a restartable (liquid) engine can restart");
@@ -209,10 +235,18 @@ struct restart {
   double first_burn_propellant = 0; ///< [kg]
   double first_burn_time = 0;       ///< [s]
   double coast_duration = 0;        ///< [s]
-  double second_burn_time = 0;      ///< [s]
+  double second_burn_time = 0;      ///< [s] to depletion
+  double cutoff = 0;                ///< [s] second-burn cut-off after its ignition; 0: to depletion
 
   [[nodiscard]] double mass() const noexcept { return stage.mass(); }
   [[nodiscard]] double second_burn_propellant() const noexcept { return stage.propellant.mass - first_burn_propellant; }
+  [[nodiscard]] double second_burn_mass_flow() const noexcept { return second_burn_propellant() / second_burn_time; }
+  /// [s] how long the second burn lasts: to cut-off, or to depletion.
+  [[nodiscard]] double burn_duration() const noexcept { return cutoff > 0.0 ? cutoff : second_burn_time; }
+  /// [kg] propellant left at the second burn's cut-off.
+  [[nodiscard]] double unburnt_propellant() const noexcept {
+    return cutoff > 0.0 ? second_burn_propellant() - second_burn_mass_flow() * cutoff : 0.0;
+  }
   void validate(const label& who) const {
     stage.validate(who);
     check::positive(who / "first_burn_propellant", first_burn_propellant);
@@ -220,6 +254,7 @@ struct restart {
     check::positive(who / "first_burn_time", first_burn_time);
     check::positive(who / "second_burn_time", second_burn_time);
     check::non_negative(who / "coast_duration", coast_duration);
+    if (cutoff != 0.0) detail::check_cutoff(who / "final_burn_time", cutoff, second_burn_time);
   }
   [[nodiscard]] thrust_state burn_thrust(double propellant, double time) const noexcept {
     propulsion::engine<typename Stage::engine_kind> e = stage.engine;
@@ -234,8 +269,8 @@ struct restart {
     emit(phase<A>{first_burn_time, burn_thrust(first_burn_propellant, first_burn_time), &stage.aero, 0.0,
                   event_kind::burnout, 0});
     emit(phase<A>{coast_duration, {}, &stage.aero, 0.0, event_kind::coast_end, 0});  // even when 0 s long
-    emit(phase<A>{second_burn_time, burn_thrust(second_burn_propellant(), second_burn_time), &stage.aero,
-                  stage.dry_mass(), event_kind::burnout, 1});
+    emit(phase<A>{burn_duration(), burn_thrust(second_burn_propellant(), second_burn_time), &stage.aero,
+                  stage.dry_mass() + unburnt_propellant(), cutoff > 0.0 ? event_kind::cutoff : event_kind::burnout, 1});
   }
 };
 
@@ -249,7 +284,7 @@ template <class Stage>
 template <class E>
 inline constexpr bool has_coast_v = requires(E& e) { coast_duration(e); };
 
-/// The duration of an element's last burn: what the hybrid method shortens to save propellant.
+/// The full duration of an element's last burn, to depletion: the upper bound of its cut-off.
 template <class Stage>
 [[nodiscard]] double final_burn_time(const burn<Stage>& e) noexcept {
   return e.stage.burn_time();
@@ -258,23 +293,24 @@ template <class Stage>
 [[nodiscard]] double final_burn_time(const restart<Stage>& e) noexcept {
   return e.second_burn_time;
 }
-/// Shortens (or restores) the last burn to `t` seconds at the same mass flow; the propellant left unburnt stays in
-/// the stage (it is jettisoned with the dry mass), so the lift-off mass does not change.
+/// The mass flow of an element's last burn [kg/s].
 template <class Stage>
-void set_final_burn_time(burn<Stage>& e, double t) {
-  check::positive("final_burn_time", t);
-  const double burnt = e.stage.engine.mass_flow * t;
-  e.stage.structure_.dry_mass += e.stage.propellant.mass - burnt;
-  e.stage.propellant.mass = burnt;
+[[nodiscard]] double final_mass_flow(const burn<Stage>& e) noexcept {
+  return e.stage.engine.mass_flow;
 }
 template <class Stage>
-void set_final_burn_time(restart<Stage>& e, double t) {
-  check::positive("final_burn_time", t);
-  const double mdot = e.second_burn_propellant() / e.second_burn_time;
-  const double unburnt = e.second_burn_propellant() - mdot * t;
-  e.stage.propellant.mass -= unburnt;
-  e.stage.structure_.dry_mass += unburnt;
-  e.second_burn_time = t;
+[[nodiscard]] double final_mass_flow(const restart<Stage>& e) noexcept {
+  return e.second_burn_mass_flow();
+}
+/// Cuts the last burn off after `t` seconds (t = the full burn time: to depletion). The propellant left unburnt
+/// stays propellant (the margin, jettisoned with the stage); the dry mass and the lift-off mass do not change.
+/// Throws invalid_input naming final_burn_time unless 0 < t <= the burn time to depletion.
+template <class E>
+  requires requires(E& e) { e.cutoff; }
+void set_final_burn_time(E& e, double t) {
+  const double full = final_burn_time(e);
+  detail::check_cutoff("final_burn_time", t, full);
+  e.cutoff = t < full ? t : 0.0;
 }
 
 }  // namespace lvtraj::vehicle

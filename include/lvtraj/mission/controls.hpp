@@ -1,0 +1,233 @@
+#pragma once
+/// \file Control parameterisations: the decision vector x, cut into parts (models mission::control_part, see
+/// mission/concepts.hpp). Vehicle parts change the vehicle flown (payload, a coast, the final burn's cut-off);
+/// exactly one steering part turns its slice into the steering law. `controls<Parts...>` lays the parts out in
+/// the order given (x = [part 0's variables, part 1's, ...]).
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <optional>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+#include "lvtraj/control/costate_free.hpp"
+#include "lvtraj/control/polynomial_pitch.hpp"
+#include "lvtraj/mission/concepts.hpp"
+#include "lvtraj/optimize/concepts.hpp"
+#include "lvtraj/simulate/fly.hpp"
+#include "lvtraj/vehicle/vehicle.hpp"
+
+namespace lvtraj::mission {
+
+/// The payload mass [kg].
+struct payload_variable {
+  static constexpr int size = 1;
+  double min = 0.0, max = 1e5;  ///< [kg]
+  template <class V> [[nodiscard]] std::array<double, 1> lower(const V&) const { return {min}; }
+  template <class V> [[nodiscard]] std::array<double, 1> upper(const V&) const { return {max}; }
+  template <class V> [[nodiscard]] std::array<double, 1> scale(const V&) const { return {100.0}; }  // kg
+  [[nodiscard]] static std::string_view name(int) noexcept { return "payload_kg"; }
+  template <class V>
+  void apply(const double* x, V& v) const { v.payload_mass = x[0]; }
+};
+
+/// The duration [s] of element I's coast (a coast element, or a restartable stage's coast).
+template <std::size_t I>
+struct coast_variable {
+  static constexpr int size = 1;
+  double min = 0.0, max = 2000.0;  ///< [s]
+  template <class V> [[nodiscard]] std::array<double, 1> lower(const V&) const { return {min}; }
+  template <class V> [[nodiscard]] std::array<double, 1> upper(const V&) const { return {max}; }
+  template <class V> [[nodiscard]] std::array<double, 1> scale(const V&) const { return {100.0}; }  // s
+  [[nodiscard]] static std::string_view name(int) noexcept { return "coast_s"; }
+  template <class V>
+  void apply(const double* x, V& v) const { vehicle::coast_duration(v.template element<I>()) = x[0]; }
+};
+
+/// The cut-off time [s] of element I's final burn (the fixed-payload objectives' free final burn time), between
+/// `min_fraction` of the burn to depletion and depletion. The unburnt propellant is the margin.
+template <std::size_t I>
+struct final_burn_variable {
+  static constexpr int size = 1;
+  double min_fraction = 0.7;
+  template <class V> [[nodiscard]] std::array<double, 1> lower(const V& v) const {
+    return {min_fraction * vehicle::final_burn_time(v.template element<I>())};
+  }
+  template <class V> [[nodiscard]] std::array<double, 1> upper(const V& v) const {
+    return {vehicle::final_burn_time(v.template element<I>())};
+  }
+  template <class V> [[nodiscard]] std::array<double, 1> scale(const V&) const { return {10.0}; }  // s
+  [[nodiscard]] static std::string_view name(int) noexcept { return "final_burn_s"; }
+  template <class V>
+  void apply(const double* x, V& v) const { vehicle::set_final_burn_time(v.template element<I>(), x[0]); }
+  /// [kg] the propellant left unburnt in the configured vehicle.
+  template <class V>
+  [[nodiscard]] static double margin(const V& v) { return v.template element<I>().unburnt_propellant(); }
+};
+
+/// The launch delay [s] after the nominal launch epoch (environment::greenwich_sidereal_angle): on a spherical,
+/// uniformly rotating Earth it changes no flight, only turns the Earth (and so the orbit's RAAN) by omega_E * delay.
+struct launch_delay_variable {
+  static constexpr int size = 1;
+  double min = -43200.0, max = 43200.0;  ///< [s] half a day either way reaches every RAAN
+  template <class V> [[nodiscard]] std::array<double, 1> lower(const V&) const { return {min}; }
+  template <class V> [[nodiscard]] std::array<double, 1> upper(const V&) const { return {max}; }
+  template <class V> [[nodiscard]] std::array<double, 1> scale(const V&) const { return {100.0}; }  // s
+  [[nodiscard]] static std::string_view name(int) noexcept { return "launch_delay_s"; }
+  [[nodiscard]] static double delay(const double* x) noexcept { return x[0]; }
+};
+
+/// Where the pitch program's first knot t_b1 sits.
+enum class pitch_knot {
+  first_burnout,     ///< the end of the first sub-phase (VLS-1's 1st stage; Ariane 5's booster separation)
+  first_element_end  ///< the end of the first element (Ariane 5: the core's burnout, with the boosters long gone)
+};
+
+/// The paper's pitch program (Eq. 24, control::polynomial_pitch) with free beta1, beta2, beta3 [rad]; the vertical
+/// rise is fixed, t_b1 is at the chosen knot and t_bf at the end of the last sub-phase of the configured vehicle.
+struct polynomial_pitch_program {
+  using steering_type = control::polynomial_pitch;
+  static constexpr int size = 3;
+  double vertical_rise = 0.0;  ///< [s] t_v
+  pitch_knot knot = pitch_knot::first_burnout;
+  std::array<double, 3> min{0.0, 0.0, -std::numbers::pi / 2};  ///< beta1 (initial rate), beta2 (pitch at t_b1), beta3
+  std::array<double, 3> max{std::numbers::pi, std::numbers::pi / 2, std::numbers::pi / 2};
+
+  template <class V> [[nodiscard]] std::array<double, 3> lower(const V&) const { return min; }
+  template <class V> [[nodiscard]] std::array<double, 3> upper(const V&) const { return max; }
+  template <class V> [[nodiscard]] std::array<double, 3> scale(const V&) const { return {0.1, 0.1, 0.1}; }  // rad
+  [[nodiscard]] static std::string_view name(int k) noexcept {
+    constexpr std::array<std::string_view, 3> n{"beta1_rad", "beta2_rad", "beta3_rad"};
+    return n[static_cast<std::size_t>(k)];
+  }
+  template <class V>
+  [[nodiscard]] steering_type law(const double* x, const V& v, const std::optional<simulate::initial_condition>&) const {
+    double t_b1 = -1.0, t = 0.0;
+    boost::hana::for_each(v.elements, [&](const auto& el) {
+      el.for_each_phase([&](const auto& ph) {
+        t += ph.duration;
+        if (t_b1 < 0.0 && knot == pitch_knot::first_burnout) t_b1 = t;
+      });
+      if (t_b1 < 0.0) t_b1 = t;
+    });
+    return {vertical_rise, t_b1, t, x[0], x[1], x[2]};
+  }
+};
+
+/// The costate-free vacuum law (control::costate_free) from the flight's start state, with free beta_0 [rad] and
+/// the scaled zhat_0 (notes: z_0 = r_0 v_0 zhat_0 / cos^2 beta_0). Needs a resumed start (mission/start.hpp).
+struct costate_free_program {
+  using steering_type = control::costate_free;
+  static constexpr int size = 2;
+  std::array<double, 2> min{-10.0 * units::deg, -3.0};  ///< zhat_0 = -1 holds beta horizontal, -2 fixes it inertially
+  std::array<double, 2> max{40.0 * units::deg, 0.0};
+
+  template <class V> [[nodiscard]] std::array<double, 2> lower(const V&) const { return min; }
+  template <class V> [[nodiscard]] std::array<double, 2> upper(const V&) const { return max; }
+  template <class V> [[nodiscard]] std::array<double, 2> scale(const V&) const { return {0.1, 0.1}; }
+  [[nodiscard]] static std::string_view name(int k) noexcept { return k == 0 ? "beta0_rad" : "zhat0"; }
+  /// The law at the start state (r_0 and the horizontal inertial speed v_0 there).
+  [[nodiscard]] static steering_type law_at(const simulate::initial_condition& ic, double beta0, double zhat0) {
+    const Eigen::Vector3d& R = ic.state.position;
+    const double r0 = R.norm();
+    const double u0 = ic.state.velocity.dot(R) / r0;
+    const double v0 = std::sqrt(std::max(0.0, ic.state.velocity.squaredNorm() - u0 * u0));
+    return control::costate_free::from_scaled(beta0, zhat0, r0, v0);
+  }
+  template <class V>
+  [[nodiscard]] steering_type law(const double* x, const V&, const std::optional<simulate::initial_condition>& start) const {
+    if (!start) throw invalid_input("costate_free_program.start", 0.0, "a resumed flight (the law starts in vacuum)");
+    return law_at(*start, x[0], x[1]);
+  }
+};
+
+/// A decision vector made of Parts, laid out in order; exactly one of them is a steering part.
+template <class... Parts>
+class controls {
+  static constexpr std::array<int, sizeof...(Parts)> sizes{Parts::size...};
+  static constexpr std::size_t steering_index = [] {
+    constexpr std::array<bool, sizeof...(Parts)> is{steering_part<Parts>...};
+    std::size_t k = 0;
+    while (!is[k]) ++k;
+    return k;
+  }();
+
+ public:
+  static_assert(((steering_part<Parts> ? 1 : 0) + ...) == 1, "a control parameterisation needs exactly one steering part");
+  static constexpr int num_variables = (Parts::size + ...);
+  /// Where part k's slice starts in x.
+  static constexpr std::array<int, sizeof...(Parts)> offsets = [] {
+    std::array<int, sizeof...(Parts)> o{};
+    for (std::size_t k = 1; k < o.size(); ++k) o[k] = o[k - 1] + sizes[k - 1];
+    return o;
+  }();
+  using steering_part_type = std::tuple_element_t<steering_index, std::tuple<Parts...>>;
+  using steering_type = typename steering_part_type::steering_type;
+  using variables = optimize::vector<num_variables>;
+
+  controls() = default;
+  explicit controls(Parts... parts) : parts_(std::move(parts)...) {}
+
+  template <class V> [[nodiscard]] variables lower(const V& v) const { return gather(v, [](const auto& p, const V& m) { return p.lower(m); }); }
+  template <class V> [[nodiscard]] variables upper(const V& v) const { return gather(v, [](const auto& p, const V& m) { return p.upper(m); }); }
+  template <class V> [[nodiscard]] variables scale(const V& v) const { return gather(v, [](const auto& p, const V& m) { return p.scale(m); }); }
+  /// The name of variable k (with its unit).
+  [[nodiscard]] std::string_view name(int k) const {
+    std::string_view out;
+    for_each_part([&](const auto& p, int offset) {
+      if (k >= offset && k < offset + std::decay_t<decltype(p)>::size) out = p.name(k - offset);
+    });
+    return out;
+  }
+  /// The model vehicle with every vehicle part's variables written into it.
+  template <class V>
+  void apply(const variables& x, V& v) const {
+    for_each_part([&](const auto& p, int offset) {
+      if constexpr (requires { p.apply(x.data(), v); }) p.apply(x.data() + offset, v);
+    });
+  }
+  /// [s] the launch delay x sets (0 without a launch_delay_variable).
+  [[nodiscard]] double launch_delay(const variables& x) const {
+    double d = 0.0;
+    for_each_part([&](const auto& p, int offset) {
+      if constexpr (requires { p.delay(x.data()); }) d += p.delay(x.data() + offset);
+    });
+    return d;
+  }
+  template <class V>
+  [[nodiscard]] steering_type law(const variables& x, const V& v, const std::optional<simulate::initial_condition>& start) const {
+    return std::get<steering_index>(parts_).law(x.data() + offsets[steering_index], v, start);
+  }
+  /// The first part of type P, and where its slice starts.
+  template <class P>
+  [[nodiscard]] const P& part() const { return std::get<P>(parts_); }
+  template <class P>
+  [[nodiscard]] static constexpr int offset_of() {
+    constexpr std::array<bool, sizeof...(Parts)> is{std::is_same_v<P, Parts>...};
+    std::size_t k = 0;
+    while (!is[k]) ++k;
+    return offsets[k];
+  }
+
+ private:
+  template <class F>
+  void for_each_part(F&& f) const {
+    [&]<std::size_t... K>(std::index_sequence<K...>) { (f(std::get<K>(parts_), offsets[K]), ...); }
+    (std::index_sequence_for<Parts...>{});
+  }
+  template <class V, class Get>
+  [[nodiscard]] variables gather(const V& v, Get&& get) const {
+    variables out;
+    for_each_part([&](const auto& p, int offset) {
+      const auto a = get(p, v);
+      for (std::size_t j = 0; j < a.size(); ++j) out[offset + static_cast<int>(j)] = a[j];
+    });
+    return out;
+  }
+  std::tuple<Parts...> parts_{};
+};
+
+}  // namespace lvtraj::mission

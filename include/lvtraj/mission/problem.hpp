@@ -1,0 +1,151 @@
+#pragma once
+/// \file One mission problem composed of parts (models optimize::constrained_problem):
+///
+///     minimise objective(plan(x), flight)  subject to  target residuals(injection state) = 0,  bounds of x,
+///
+/// where the control parameterisation (mission/controls.hpp) turns x into a flight plan (the model vehicle with
+/// the vehicle parts' changes, and the steering law), the start policy (mission/start.hpp) says where the flight
+/// begins, `simulate::fly<Formulation>` flies it, the target (mission/targets.hpp) gives the residuals and the
+/// objective (mission/objectives.hpp) the f. The model (vehicle, environment, parts) is immutable; every x
+/// derives its own configuration in plan_at(), so evaluate() is pure and thread safe (Pinocchio's model vs data).
+#include <array>
+#include <optional>
+#include <utility>
+
+#include "lvtraj/dynamics/cartesian.hpp"  // the formulations a problem flies in, for its users
+#include "lvtraj/dynamics/inertial_orbit_plane.hpp"
+#include "lvtraj/dynamics/orbital_elements.hpp"
+#include "lvtraj/dynamics/planet_fixed.hpp"
+#include "lvtraj/mission/concepts.hpp"
+#include "lvtraj/mission/controls.hpp"
+#include "lvtraj/mission/objectives.hpp"
+#include "lvtraj/mission/start.hpp"
+#include "lvtraj/mission/targets.hpp"
+#include "lvtraj/simulate/fly.hpp"
+
+namespace lvtraj::mission {
+
+/// \tparam Formulation the dynamics (dynamics::inertial_orbit_plane, planet_fixed or cartesian)
+/// \tparam Vehicle     a vehicle::launch_vehicle type (the model)
+/// \tparam Controls    a mission::controls<Parts...>
+/// \tparam Target      a mission::target
+/// \tparam Objective   mission::maximum_payload, maximum_final_mass or minimum_time
+/// \tparam Start       mission::from_pad, from_state or after_lower_flight<Law>
+template <class Formulation, class Vehicle, class Atmosphere, class Controls, target Target, class Objective,
+          class Start = from_pad>
+class trajectory_problem {
+ public:
+  static constexpr int num_variables = Controls::num_variables;
+  static constexpr int num_constraints = Target::num_residuals;
+  using formulation = Formulation;
+  using vehicle_type = Vehicle;
+  using controls_type = Controls;
+  using target_type = Target;
+  using variables = optimize::vector<num_variables>;
+  using constraints = optimize::vector<num_constraints>;
+  using steering_type = typename Controls::steering_type;
+  using environment_type = dynamics::environment<Atmosphere>;
+
+  /// What x makes of the model: the vehicle as configured, its steering law, where the flight starts and
+  /// Greenwich's sidereal angle at its lift-off (the environment's, turned by a launch delay).
+  struct plan {
+    Vehicle vehicle;
+    steering_type steering;
+    std::optional<simulate::initial_condition> start;
+    double greenwich_sidereal_angle = 0.0;  ///< [rad]
+  };
+
+  /// \param model the vehicle (its payload, coasts and burns are overwritten by the vehicle parts)
+  /// \param flight the flights' integration settings
+  /// Throws lvtraj::invalid_input for a meaningless model, environment, target or option, before any flight.
+  trajectory_problem(Vehicle model, environment_type env, Controls controls, Target target, Objective objective = {},
+                     simulate::options flight = {}, Start start = {})
+      : model_(std::move(model)), env_(std::move(env)), controls_(std::move(controls)), target_(std::move(target)),
+        objective_(std::move(objective)), flight_(flight), start_(std::move(start)) {
+    target_.validate(env_.planet);
+    flight_.validate();
+    model_.validate();
+    env_.validate();
+  }
+
+  [[nodiscard]] variables lower_bounds() const { return controls_.lower(model_); }
+  [[nodiscard]] variables upper_bounds() const { return controls_.upper(model_); }
+  /// Typical magnitudes of x, the residuals and f (the optimisers' scales).
+  [[nodiscard]] variables variable_scales() const { return controls_.scale(model_); }
+  [[nodiscard]] constraints residual_scales() const {
+    const auto s = target_.scales();
+    return Eigen::Map<const constraints>(s.data());
+  }
+  [[nodiscard]] double objective_scale() const { return objective_.scale(); }
+
+  /// The model with x's vehicle changes.
+  [[nodiscard]] Vehicle vehicle_at(const variables& x) const {
+    Vehicle v = model_;
+    controls_.apply(x, v);
+    return v;
+  }
+  /// The flight plan at x; nullopt when its start cannot be reached (a lower flight failed).
+  [[nodiscard]] std::optional<plan> plan_at(const variables& x) const {
+    Vehicle v = vehicle_at(x);
+    const flight_start s = start_.template start<Formulation>(v, env_, flight_);
+    if (!s.ok) return std::nullopt;
+    steering_type law = controls_.law(x, v, s.at);
+    const double theta = env_.greenwich_sidereal_angle + env_.planet.rotation_rate() * controls_.launch_delay(x);
+    return plan{std::move(v), std::move(law), s.at, theta};
+  }
+  [[nodiscard]] auto fly(const plan& p, const simulate::options& o) const {
+    return simulate::fly<Formulation>(p.vehicle, env_, p.steering, o, p.start);
+  }
+  [[nodiscard]] auto fly(const plan& p) const { return fly(p, flight_); }
+
+  /// Target residuals of a plan's flight.
+  template <class Flight>
+  [[nodiscard]] std::array<double, num_constraints> residuals(const plan& p, const Flight& f) const {
+    return target_.residuals(f.final_inertial, p.greenwich_sidereal_angle, env_.planet);
+  }
+  /// Classical elements of a plan's injected orbit, RAAN in the true-equator frame (see mission/targets.hpp).
+  template <class Flight>
+  [[nodiscard]] dynamics::orbital_elements injected_orbit(const plan& p, const Flight& f) const {
+    const auto o = orbit_vectors::of(f.final_inertial, p.greenwich_sidereal_angle, env_.planet);
+    return dynamics::elements_of({o.position, o.velocity, f.final_inertial.mass}, env_.planet);
+  }
+
+  /// f and the residuals at x; false when the flight (or its lower part) does not reach its end.
+  bool evaluate(const variables& x, double& f, constraints& c) const {
+    const auto p = plan_at(x);
+    if (!p) return false;
+    const auto flight = fly(*p);
+    if (!flight.ok()) return false;
+    const auto r = residuals(*p, flight);
+    for (int k = 0; k < num_constraints; ++k) c[k] = r[static_cast<std::size_t>(k)];
+    f = objective_.value(*p, flight);
+    return true;
+  }
+
+  /// The same problem on another model vehicle (trade studies, trade factors).
+  [[nodiscard]] trajectory_problem with_model(Vehicle model) const {
+    trajectory_problem q = *this;
+    model.validate();
+    q.model_ = std::move(model);
+    return q;
+  }
+
+  [[nodiscard]] const Vehicle& model() const noexcept { return model_; }
+  [[nodiscard]] const environment_type& environment() const noexcept { return env_; }
+  [[nodiscard]] const Controls& controls() const noexcept { return controls_; }
+  [[nodiscard]] const Target& target() const noexcept { return target_; }
+  [[nodiscard]] const Objective& objective() const noexcept { return objective_; }
+  [[nodiscard]] const simulate::options& flight_options() const noexcept { return flight_; }
+  [[nodiscard]] const Start& start_policy() const noexcept { return start_; }
+
+ private:
+  Vehicle model_;
+  environment_type env_;
+  Controls controls_;
+  Target target_;
+  Objective objective_;
+  simulate::options flight_;
+  Start start_;
+};
+
+}  // namespace lvtraj::mission

@@ -1,0 +1,79 @@
+#pragma once
+/// \file Solving a mission problem with the gradient-projection optimiser: settings that follow the flights'
+/// integration noise, and the solution with the injected orbit.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "lvtraj/dynamics/orbital_elements.hpp"
+#include "lvtraj/optimize/gradient_projection.hpp"
+
+namespace lvtraj::mission {
+
+/// Gradient-projection settings for a mission problem, given the flights' relative tolerance (the direct method,
+/// the hybrid method's polishes and every composed problem).
+///
+/// Variables are scaled by their typical size, constraints by what a small error means (1 km, 10 m/s).
+/// The flight's adaptive step sequence makes the residuals noisy: measured on VLS-1, ~5 cm in r at rtol 1e-10
+/// and ~30 cm at 1e-8, i.e. growing like rtol^0.4 (the global error moves with the parameters, beyond rtol).
+/// Central differences with h = 1e-3 of each variable's scale put that noise at ~1e-4 of the derivatives and the
+/// truncation error at ~1e-6; the step and the tolerances follow the noise (h ~ noise^(1/3),
+/// ||P g|| ~ noise^(2/3), ||c|| ~ noise). The optimality tolerance's effect on the payload is second order
+/// (< 1e-3 kg on VLS-1).
+template <class Problem>
+[[nodiscard]] typename optimize::gradient_projection<Problem>::options noise_based_options(
+    const typename Problem::variables& x_scale, const typename Problem::constraints& c_scale, double f_scale,
+    double flight_rtol) {
+  typename optimize::gradient_projection<Problem>::options o;
+  o.x_scale = x_scale;
+  o.c_scale = c_scale;
+  o.f_scale = f_scale;
+  const double noise = std::pow(std::max(1.0, flight_rtol / 1e-10), 0.4);  // relative to the rtol 1e-10 level
+  o.differences = optimize::gradient_projection<Problem>::difference_scheme::central;
+  o.fd_relative_step = std::min(1e-2, 1e-3 * std::cbrt(noise));
+  o.optimality_tolerance = std::min(1e-2, 1e-4 * std::pow(noise, 2.0 / 3.0));
+  // 1e-5 scaled is 1 cm and 1e-4 m/s at rtol 1e-10 (the noise floor): far inside 10 m and 0.01 m/s.
+  o.constraint_tolerance = 1e-5 * noise;
+  return o;
+}
+
+/// noise_based_options with the problem's own scales (its controls', target's and objective's).
+template <class Problem>
+[[nodiscard]] typename optimize::gradient_projection<Problem>::options default_options(const Problem& p) {
+  return noise_based_options<Problem>(p.variable_scales(), p.residual_scales(), p.objective_scale(),
+                                      p.flight_options().relative_tolerance);
+}
+
+/// What solving a mission problem returns.
+template <class Problem>
+struct solution {
+  using solver = optimize::gradient_projection<Problem>;
+  typename solver::summary summary;  ///< status, iterations, evaluations, violation, multipliers (problem units)
+  typename Problem::variables x;     ///< the decision variables at the end
+  double f = 0.0;                    ///< the objective there
+  std::array<double, Problem::num_constraints> residuals{};  ///< target residuals there
+  dynamics::orbital_elements injected{};  ///< the injected orbit (RAAN in the true-equator frame)
+  [[nodiscard]] bool converged() const noexcept { return summary.converged(); }
+};
+
+/// Solves `problem` from x0 with the given settings (default_options(problem) if none).
+template <class Problem>
+[[nodiscard]] solution<Problem> solve(const Problem& problem, const typename Problem::variables& x0,
+                                      const typename optimize::gradient_projection<Problem>::options& opts) {
+  solution<Problem> s;
+  s.summary = optimize::gradient_projection<Problem>(problem, opts).solve(x0);
+  s.x = s.summary.x;
+  s.f = s.summary.f;
+  for (int k = 0; k < Problem::num_constraints; ++k) s.residuals[static_cast<std::size_t>(k)] = s.summary.c[k];
+  if (const auto p = problem.plan_at(s.x)) {
+    const auto flight = problem.fly(*p);
+    if (flight.ok()) s.injected = problem.injected_orbit(*p, flight);
+  }
+  return s;
+}
+template <class Problem>
+[[nodiscard]] solution<Problem> solve(const Problem& problem, const typename Problem::variables& x0) {
+  return solve(problem, x0, default_options(problem));
+}
+
+}  // namespace lvtraj::mission
