@@ -119,6 +119,23 @@ TYPED_TEST(FlightAllocation, FlyWithoutDenseOutputAllocatesNothing) {
   EXPECT_EQ(first, 0) << "even the first flight in the process should allocate nothing (got " << first << ")";
 }
 
+TYPED_TEST(FlightAllocation, PathPeaksAndAHeatFluxFairingAllocateNothing) {
+  auto vehicle = vls1::make();
+  vehicle.payload_fairing = {150.0, 0.0, 1135.0};  // jettisoned on the heat flux (issue 9, section 6)
+  const auto env = vls1::environment();
+  const auto pitch = vls1::paper_pitch();
+  simulate::options o;
+  o.track_path_peaks = true;
+  const auto fly = [&] {
+    const auto res = simulate::fly<TypeParam>(vehicle, env, pitch, o);
+    ASSERT_TRUE(res.ok());
+    ASSERT_TRUE(res.peaks.has_value());
+  };
+  (void)allocations_in(fly);  // set-up of the first call, counted in the test above
+  const long long n = allocations_in(fly);
+  EXPECT_EQ(n, 0) << "a flight with path peaks and a heat-flux fairing allocated " << n << " times";
+}
+
 TYPED_TEST(FlightAllocation, DenseOutputReservesItsSamplesOnce) {
   const auto vehicle = vls1::make();
   const auto env = vls1::environment();

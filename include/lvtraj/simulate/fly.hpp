@@ -6,7 +6,9 @@
 /// step of a sub-phase is shortened to land exactly on its end, so no step straddles an ignition, a burnout, a
 /// jettison or a coast end; the event's jettison is then applied to the mass and the next sub-phase starts. A
 /// fairing jettison and the steering law's `breakpoints()` (if it has them: the pitch program's knots) are landed
-/// on the same way. A fairing whose jettison time is at or before a phase start is jettisoned there.
+/// on the same way. A fairing whose jettison time is at or before a phase start is jettisoned there. A fairing on
+/// the heat-flux rule (vehicle/vehicle.hpp) is watched at every step end; the step in which q V_rel falls through
+/// the limit is re-taken to the crossing time, located on the step's interpolant, and the jettison lands there.
 /// The flight stops with a status on ground impact, a non-finite state, a collapsed step or the step limit.
 ///
 /// Formulations with a singular start (the planet-fixed one at V = 0 and gamma = 90 deg) are started in the
@@ -15,6 +17,9 @@
 /// Allocation: without dense output, a flight allocates nothing (the stepper, states and event table are fixed
 /// size). With `options.sample_interval > 0` the sample vector is reserved once, up front; samples are taken every
 /// interval after the start and at both ends of every sub-phase (so plotted phases join).
+///
+/// Path peaks (`options.track_path_peaks`, simulate/path.hpp): the path quantities are measured at every step end
+/// and their maxima refined between steps; fixed-size scratch, no allocation.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -29,6 +34,7 @@
 #include "lvtraj/dynamics/environment.hpp"
 #include "lvtraj/dynamics/orbital_elements.hpp"
 #include "lvtraj/simulate/options.hpp"
+#include "lvtraj/simulate/path.hpp"
 #include "lvtraj/simulate/result.hpp"
 #include "lvtraj/simulate/rhs.hpp"
 #include "lvtraj/vehicle/vehicle.hpp"
@@ -97,6 +103,8 @@ class flight {
       for (int j = 0; j < Steering::extra_states; ++j) x_[Formulation::size + j] = e[j];
     }
     dt_ = opt_.initial_step;
+    fairing_armed_ = first_phase_ > 0;  // a resumed flight counts the heat-flux peak as passed
+    if (opt_.track_path_peaks) res_.peaks.emplace();
     if (opt_.sample_interval > 0.0) {
       next_sample_ = t_ + opt_.sample_interval;  // the start itself is sampled as the first phase's start
       res_.samples.reserve(static_cast<std::size_t>(estimated_duration() / opt_.sample_interval) + 4 * Vehicle::max_events);
@@ -176,12 +184,16 @@ class flight {
     for (std::size_t i = 1; i < n; ++i)  // insertion sort of a handful of times
       for (std::size_t j = i; j > 0 && cuts[j] < cuts[j - 1]; --j) std::swap(cuts[j], cuts[j - 1]);
     for (std::size_t i = 0; i <= n && res_.status == status::ok; ++i) {
-      if (fairing_here && !fairing_gone_ && fairing.jettison_time <= t_) {  // at a phase boundary or at 0 too
-        record(vehicle::event_kind::fairing_jettison, -1, 0, fairing.mass);
-        set_mass(mass() - fairing.mass);
-        fairing_gone_ = true;
+      // at a phase boundary or at 0 too; on the heat-flux rule, only if the flux is already down
+      if (fairing_here && !fairing_gone_ && fairing.jettison_time <= t_ &&
+          (!fairing.on_heat_flux() || (fairing_armed_ && measure(x_, t_, ph).heat_flux() <= fairing.heat_flux_limit)))
+        jettison_fairing();
+      const double cut = i < n ? cuts[i] : t_end;
+      integrate_to(cut, ph);
+      while (res_.status == status::ok && fairing_due_) {  // stopped on the heat-flux crossing: drop it, go on
+        jettison_fairing();
+        integrate_to(cut, ph);
       }
-      integrate_to(i < n ? cuts[i] : t_end, ph);
     }
     if (res_.status != status::ok) return;
     record(ph.end, element, ph.member, ph.drop_mass);
@@ -190,12 +202,21 @@ class flight {
     ++phase_index_;
   }
 
+  void jettison_fairing() {
+    record(vehicle::event_kind::fairing_jettison, -1, 0, vehicle_.payload_fairing.mass);
+    set_mass(mass() - vehicle_.payload_fairing.mass);
+    fairing_gone_ = true;
+    fairing_due_ = false;
+  }
+
+  /// Integrates to t_end, or to the heat-flux fairing crossing before it (then fairing_due_ is set).
   template <class Aero>
   void integrate_to(double t_end, const vehicle::phase<Aero>& ph) {
     rhs_for<Aero> main{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations};
     startup_rhs_for<Aero> start{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations};
     if (startup_) start(x_, dxdt_, t_);
     else main(x_, dxdt_, t_);
+    const bool watch = opt_.track_path_peaks || heat_flux_fairing_pending();  // decided once per segment
     while (t_ < t_end) {
       if (res_.steps + res_.rejected_steps >= opt_.max_steps) return fail(status::step_limit);
       double dt = opt_.max_step > 0.0 ? std::min(dt_, opt_.max_step) : dt_;
@@ -219,6 +240,7 @@ class flight {
       }
       if (!last) dt_ = dt;  // the controller's proposal; a final step shortened to the boundary keeps the old one
       if (!x_.allFinite()) return fail(status::integration_failure);
+      if (watch && watch_path(t_prev, ph, t_end)) continue;  // re-take the step to the fairing's crossing time
       if (opt_.sample_interval > 0.0) emit_samples(t_prev, ph);
       const double r = startup_ ? dynamics::cartesian::radius(x_) : Formulation::radius(x_);
       if (r < env_.planet.radius()) {
@@ -229,6 +251,7 @@ class flight {
         if (startup_) {
           const auto c = dynamics::cartesian::to_cartesian(x_, t_, env_.planet);
           if (Formulation::regular(c, env_.planet, opt_.planet_fixed_min_horizontal_speed)) {
+            close_path_segment(ph);  // the interpolant's chart changes here
             Formulation::from_cartesian(c, t_, env_.planet, x_);
             startup_ = false;
             main(x_, dxdt_, t_);
@@ -236,6 +259,59 @@ class flight {
         }
       }
     }
+    close_path_segment(ph);
+  }
+
+  [[nodiscard]] bool heat_flux_fairing_pending() const noexcept {
+    const auto& f = vehicle_.payload_fairing;
+    return f.on_heat_flux() && f.mass > 0.0 && !fairing_gone_;
+  }
+
+  /// The path quantities of a state of the current chart at t, under phase `ph`.
+  template <class Aero>
+  [[nodiscard]] path_point measure(const state_type& x, double t, const vehicle::phase<Aero>& ph) const {
+    if (startup_) return measure_path(startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr}, x, t);
+    return measure_path(rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr}, x, t);
+  }
+
+  /// After the accepted step [t_prev, t_]: measures its end once for the heat-flux fairing and the peak finder.
+  /// If the fairing's flux fell through its limit in this step, the crossing is located on the step's interpolant;
+  /// the step is then rolled back and `t_end` moved to it, and true is returned (the step is not counted in the
+  /// peaks: its re-take is). fairing_due_ says the jettison is due when the segment stops at t_end.
+  template <class Aero>
+  bool watch_path(double t_prev, const vehicle::phase<Aero>& ph, double& t_end) {
+    const path_point p = measure(x_, t_, ph);
+    const auto& fairing = vehicle_.payload_fairing;
+    if (heat_flux_fairing_pending() && !fairing_due_) {
+      const double limit = fairing.heat_flux_limit;
+      if (fairing_armed_ && t_prev >= fairing.jettison_time && p.heat_flux() <= limit) {
+        const auto excess = [&](double t) {  // q V - limit on the step's interpolant
+          return measure(hermite(t_prev, x_prev_, dxdt_prev_, t_, x_, dxdt_, t), t, ph).heat_flux() - limit;
+        };
+        const double t_cross = crossing_time(excess, t_prev, excess(t_prev), t_, p.heat_flux() - limit);
+        fairing_due_ = true;
+        if (t_cross < t_) {
+          x_ = x_prev_;
+          dxdt_ = dxdt_prev_;
+          t_ = t_prev;
+          t_end = t_cross;
+          return true;
+        }
+        t_end = t_;  // the crossing is this step's end
+      } else if (p.heat_flux() > limit) {
+        fairing_armed_ = true;
+      }
+    }
+    if (opt_.track_path_peaks)
+      peaks_.add_step(t_prev, x_prev_, dxdt_prev_, t_, x_, dxdt_, p,
+                      [&](const state_type& x, double t) { return measure(x, t, ph); }, *res_.peaks);
+    return false;
+  }
+
+  /// Ends a smooth stretch for the peak finder (phase boundary, fairing jettison, breakpoint or chart switch).
+  template <class Aero>
+  void close_path_segment(const vehicle::phase<Aero>& ph) {
+    if (opt_.track_path_peaks) peaks_.close([&](const state_type& x, double t) { return measure(x, t, ph); }, *res_.peaks);
   }
 
   void fail(status s) { res_.status = s; }
@@ -245,10 +321,7 @@ class flight {
   void emit_samples(double t_prev, const vehicle::phase<Aero>& ph) {
     const double h = t_ - t_prev;
     while (next_sample_ <= t_ + 1e-9 * h) {
-      const double s = h > 0.0 ? std::min(1.0, (next_sample_ - t_prev) / h) : 1.0;
-      const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s), h01 = s * s * (3 - 2 * s),
-                   h11 = s * s * (s - 1);  // cubic Hermite basis
-      const state_type xs = h00 * x_prev_ + (h10 * h) * dxdt_prev_ + h01 * x_ + (h11 * h) * dxdt_;
+      const state_type xs = hermite(t_prev, x_prev_, dxdt_prev_, t_, x_, dxdt_, next_sample_);
       const auto c = startup_ ? dynamics::cartesian::to_cartesian(xs, next_sample_, env_.planet)
                               : Formulation::to_cartesian(xs, next_sample_, env_.planet);
       res_.samples.push_back(observe(c, next_sample_, ph, xs));
@@ -261,27 +334,20 @@ class flight {
                                const state_type& xs) const {
     state_type xc = xs;  // Cartesian chart, keeping the steering law's own states
     dynamics::cartesian::from_cartesian(c, t, env_.planet, xc);
-    startup_rhs_for<Aero> rhs{&env_, &ph.propulsion, ph.aero, &steering_, nullptr};
-    state_type d;
-    dynamics::force_sample<double> f{};
-    rhs.eval(xc, d, t, &f);
+    const path_point p = measure_path(startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr}, xc, t);
     const auto k = dynamics::cartesian::kinematics_of(xc, t, env_.planet);
     const auto el = dynamics::elements_of(c, env_.planet);
     const double vr = k.v_relative.norm(), vi = k.v_inertial.norm();
-    // axial: specific force projected on the thrust direction (drag and lift included)
-    const auto ctx = rhs.context(k, t);
-    const auto ang = steering_.angles(ctx, xc.data() + Formulation::size);
-    const Eigen::Vector3d dir = dynamics::thrust_direction(k, ang);
     return {t,
             k.r - env_.planet.radius(),
             vr,
             vi,
             vr > 0 ? std::asin(std::clamp(k.v_relative.dot(k.up) / vr, -1.0, 1.0)) : std::numbers::pi / 2,
             std::asin(std::clamp(k.u / vi, -1.0, 1.0)),
-            f.dynamic_pressure,
-            f.mach,
+            p.dynamic_pressure,
+            p.mach,
             c.mass,
-            f.specific_force.dot(dir),
+            p.axial_acceleration,
             el.semi_major_axis,
             el.eccentricity,
             el.inclination,
@@ -300,6 +366,9 @@ class flight {
   state_type x_, dxdt_, x_prev_, dxdt_prev_;
   double t_ = 0.0, dt_ = 0.0, next_sample_ = 0.0, pending_drop_ = 0.0;
   bool fairing_gone_ = false;
+  bool fairing_armed_ = false;  ///< heat-flux rule: the flux has been above the limit (or the flight resumed)
+  bool fairing_due_ = false;    ///< heat-flux rule: the segment stopped at the crossing, the jettison is due
+  peak_finder<state_type> peaks_{};
   std::size_t first_phase_ = 0;
   bool startup_ = false;
   int phase_index_ = 0;

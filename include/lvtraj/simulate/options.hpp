@@ -62,6 +62,9 @@ struct options {
   double max_step = 0.0;              ///< [s] upper bound on a step (0: none)
   std::size_t max_steps = 1'000'000;  ///< accepted + rejected steps before the flight stops with status step_limit
   double sample_interval = 0.0;       ///< [s] > 0: record a dense trajectory sample at this interval
+  /// Find the peaks of the path quantities (dynamic pressure, axial acceleration, q alpha, heat flux) between the
+  /// steps too (simulate/path.hpp) into flight_result::peaks. Off: the flight pays nothing for them.
+  bool track_path_peaks = false;
   /// [m/s] the planet-fixed formulation takes over from the Cartesian start-up chart once the horizontal speed
   /// relative to the Earth exceeds this (see dynamics/planet_fixed.hpp).
   double planet_fixed_min_horizontal_speed = 5.0;

@@ -12,10 +12,27 @@
 
 namespace lvtraj::vehicle {
 
-/// A payload fairing of `mass` [kg], jettisoned at `jettison_time` [s] after lift-off (mass 0: none).
+/// A payload fairing of `mass` [kg] (0: none), jettisoned by one of two rules:
+///  - at a fixed time (`heat_flux_limit` = 0): at `jettison_time` [s] after lift-off;
+///  - on the free-molecular heat flux (`heat_flux_limit` > 0): when q V_rel falls through `heat_flux_limit` [W/m^2]
+///    (1135 W/m^2 is the common value), i.e. at the first time, not before `jettison_time` (an earliest time,
+///    0 by default), at which the flux is at or below the limit after it has been above it (so after the flux
+///    peak, never on the pad). The simulator locates the crossing inside the step that brackets it and lands a
+///    step exactly on it (simulate/fly.hpp). A flight whose flux never exceeds the limit keeps its fairing: its
+///    events show no fairing jettison. A resumed flight (initial_condition::first_phase > 0) counts the peak as
+///    passed.
 struct fairing {
-  double mass = 0.0;
-  double jettison_time = 0.0;
+  double mass = 0.0;             ///< [kg]
+  double jettison_time = 0.0;    ///< [s] the jettison time, or the earliest one under the heat-flux rule
+  double heat_flux_limit = 0.0;  ///< [W/m^2] > 0: the heat-flux rule; 0: the fixed time
+
+  [[nodiscard]] bool on_heat_flux() const noexcept { return heat_flux_limit > 0.0; }
+  /// Throws lvtraj::invalid_input on a negative or non-finite mass, time or heat-flux limit.
+  void validate() const {
+    check::non_negative("vehicle.fairing.mass", mass);
+    check::non_negative("vehicle.fairing.jettison_time", jettison_time);
+    check::non_negative("vehicle.fairing.heat_flux_limit", heat_flux_limit);
+  }
 };
 
 template <class... Elements>
@@ -44,8 +61,7 @@ struct launch_vehicle {
   /// Throws lvtraj::invalid_input naming the first meaningless parameter.
   void validate() const {
     check::non_negative("vehicle.payload_mass", payload_mass);
-    check::non_negative("vehicle.fairing.mass", payload_fairing.mass);
-    check::non_negative("vehicle.fairing.jettison_time", payload_fairing.jettison_time);
+    payload_fairing.validate();
     int k = 0;
     hana::for_each(elements, [&](const auto& e) { e.validate(label("element", k++)); });
     check::positive("vehicle.liftoff_mass", liftoff_mass());
