@@ -31,6 +31,7 @@
 
 #include "lvtraj/simulate/fly.hpp"
 #include "lvtraj/simulate/options.hpp"
+#include "lvtraj/simulate/path.hpp"
 #include "lvtraj/simulate/result.hpp"
 
 #include "lvtraj/optimize/concepts.hpp"
