@@ -1,7 +1,8 @@
 #pragma once
 /// \file One mission problem composed of parts (models optimize::constrained_problem):
 ///
-///     minimise objective(plan(x), flight)  subject to  target residuals(injection state) = 0,  bounds of x,
+///     minimise objective(plan(x), flight)  subject to  target residuals(injection state) = 0,
+///                                                      path peaks / limits - 1 <= 0,  bounds of x,
 ///
 /// where the control parameterisation (mission/controls.hpp) turns x into a flight plan (the model vehicle with
 /// the vehicle parts' changes, and the steering law), the start policy (mission/start.hpp) says where the flight
@@ -19,6 +20,7 @@
 #include "lvtraj/mission/concepts.hpp"
 #include "lvtraj/mission/controls.hpp"
 #include "lvtraj/mission/objectives.hpp"
+#include "lvtraj/mission/path_constraints.hpp"
 #include "lvtraj/mission/start.hpp"
 #include "lvtraj/mission/targets.hpp"
 #include "lvtraj/simulate/fly.hpp"
@@ -31,12 +33,15 @@ namespace lvtraj::mission {
 /// \tparam Target      a mission::target
 /// \tparam Objective   mission::maximum_payload, maximum_final_mass or minimum_time
 /// \tparam Start       mission::from_pad, from_state or after_lower_flight<Law>
+/// \tparam Path        mission::path_constraints<N> (N limits on path peaks: inequalities), or none
 template <class Formulation, class Vehicle, class Atmosphere, class Controls, target Target, class Objective,
-          class Start = from_pad>
+          class Start = from_pad, class Path = no_path_constraints>
 class trajectory_problem {
  public:
   static constexpr int num_variables = Controls::num_variables;
   static constexpr int num_constraints = Target::num_residuals;
+  static constexpr int num_inequalities = Path::count;
+  using inequalities = optimize::vector<num_inequalities>;
   using formulation = Formulation;
   using vehicle_type = Vehicle;
   using controls_type = Controls;
@@ -59,10 +64,12 @@ class trajectory_problem {
   /// \param flight the flights' integration settings
   /// Throws lvtraj::invalid_input for a meaningless model, environment, target or option, before any flight.
   trajectory_problem(Vehicle model, environment_type env, Controls controls, Target target, Objective objective = {},
-                     simulate::options flight = {}, Start start = {})
+                     simulate::options flight = {}, Start start = {}, Path path = {})
       : model_(std::move(model)), env_(std::move(env)), controls_(std::move(controls)), target_(std::move(target)),
-        objective_(std::move(objective)), flight_(flight), start_(std::move(start)) {
+        objective_(std::move(objective)), flight_(flight), start_(std::move(start)), path_(std::move(path)) {
     target_.validate(env_.planet);
+    path_.validate();
+    if constexpr (num_inequalities > 0) flight_.track_path_peaks = true;  // the peaks are the inequalities
     flight_.validate();
     model_.validate();
     env_.validate();
@@ -110,16 +117,24 @@ class trajectory_problem {
     return dynamics::elements_of({o.position, o.velocity, f.final_inertial.mass}, env_.planet);
   }
 
-  /// f and the residuals at x; false when the flight (or its lower part) does not reach its end.
-  bool evaluate(const variables& x, double& f, constraints& c) const {
-    const auto p = plan_at(x);
-    if (!p) return false;
-    const auto flight = fly(*p);
-    if (!flight.ok()) return false;
-    const auto r = residuals(*p, flight);
-    for (int k = 0; k < num_constraints; ++k) c[k] = r[static_cast<std::size_t>(k)];
-    f = objective_.value(*p, flight);
-    return true;
+  /// The inequalities' scales (0.1 % of each limit).
+  [[nodiscard]] inequalities inequality_scales() const {
+    const auto s = Path::scales();
+    return Eigen::Map<const inequalities>(s.data());
+  }
+
+  /// f, the residuals and (with path constraints) the inequalities at x; false when the flight (or its lower
+  /// part) does not reach its end.
+  bool evaluate(const variables& x, double& f, constraints& c) const
+    requires(num_inequalities == 0)
+  {
+    inequalities none;
+    return evaluate_all(x, f, c, none);
+  }
+  bool evaluate(const variables& x, double& f, constraints& c, inequalities& g) const
+    requires(num_inequalities > 0)
+  {
+    return evaluate_all(x, f, c, g);
   }
 
   /// The same problem on another model vehicle (trade studies, trade factors).
@@ -137,8 +152,24 @@ class trajectory_problem {
   [[nodiscard]] const Objective& objective() const noexcept { return objective_; }
   [[nodiscard]] const simulate::options& flight_options() const noexcept { return flight_; }
   [[nodiscard]] const Start& start_policy() const noexcept { return start_; }
+  [[nodiscard]] const Path& path() const noexcept { return path_; }
 
  private:
+  bool evaluate_all(const variables& x, double& f, constraints& c, inequalities& g) const {
+    const auto p = plan_at(x);
+    if (!p) return false;
+    const auto flight = fly(*p);
+    if (!flight.ok()) return false;
+    const auto r = residuals(*p, flight);
+    for (int k = 0; k < num_constraints; ++k) c[k] = r[static_cast<std::size_t>(k)];
+    if constexpr (num_inequalities > 0) {
+      const auto v = path_.values(*flight.peaks);
+      for (int k = 0; k < num_inequalities; ++k) g[k] = v[static_cast<std::size_t>(k)];
+    }
+    f = objective_.value(*p, flight);
+    return true;
+  }
+
   Vehicle model_;
   environment_type env_;
   Controls controls_;
@@ -146,6 +177,7 @@ class trajectory_problem {
   Objective objective_;
   simulate::options flight_;
   Start start_;
+  Path path_;
 };
 
 }  // namespace lvtraj::mission

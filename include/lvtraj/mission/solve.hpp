@@ -40,8 +40,10 @@ template <class Problem>
 /// noise_based_options with the problem's own scales (its controls', target's and objective's).
 template <class Problem>
 [[nodiscard]] typename optimize::gradient_projection<Problem>::options default_options(const Problem& p) {
-  return noise_based_options<Problem>(p.variable_scales(), p.residual_scales(), p.objective_scale(),
-                                      p.flight_options().relative_tolerance);
+  auto o = noise_based_options<Problem>(p.variable_scales(), p.residual_scales(), p.objective_scale(),
+                                        p.flight_options().relative_tolerance);
+  if constexpr (Problem::num_inequalities > 0) o.g_scale = p.inequality_scales();
+  return o;
 }
 
 /// What solving a mission problem returns.
