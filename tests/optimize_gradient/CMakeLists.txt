@@ -1,1 +1,1 @@
-lvtraj_add_test(test_optimize_gradient gradient_projection_test.cpp)
+lvtraj_add_test(test_optimize_gradient gradient_projection_test.cpp inequality_test.cpp)

@@ -1,16 +1,5 @@
 // Tests of lvtraj::optimize::gradient_projection on Hock-Schittkowski problems and on purpose-built cases.
-//
-// Eigen heap allocations inside solve() are detected with EIGEN_RUNTIME_NO_MALLOC. Eigen reports them through
-// eigen_assert, which NDEBUG (Release) compiles out, so eigen_assert is redirected to a counter; it must be defined
-// before the first Eigen header.
-inline int eigen_assert_failures = 0;
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x)                  \
-  do {                                   \
-    if (!(x)) ++eigen_assert_failures;   \
-  } while (false)
-
-#include <lvtraj/optimize/gradient_projection.hpp>
+#include "test_support.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -23,28 +12,8 @@ inline int eigen_assert_failures = 0;
 
 namespace {
 
-using lvtraj::optimize::gradient_projection;
-template <int N>
-using vec = lvtraj::optimize::vector<N>;
-
-constexpr double inf = std::numeric_limits<double>::infinity();
+using namespace lvtraj_test;
 const double sqrt2 = std::numbers::sqrt2;
-
-// Accuracy demanded in x (or f where x is not unique). The gradient comes from central differences with
-// h = 1e-4 * max(|x|, 1): truncation error h^2 |f'''| / 6 ~ 1e-9..1e-7 for these problems, rounding 1e-16 / h ~ 1e-12,
-// so the computed stationary point is displaced by ~1e-8..1e-7 / (curvature); the solver stops at ||Pg|| <= 1e-8
-// (tests) which adds ~1e-8. 1e-6 keeps a 10x margin over both while being 1000x tighter than forward differences
-// (error ~ sqrt(eps) ~ 1e-8 / h + h |f''| ~ 1e-5) could reach, i.e. it checks that the FD scheme, the projection
-// and the multipliers are right, not just that the iteration went somewhere near.
-constexpr double x_tolerance = 1e-6;
-
-template <int N, int M>
-struct free_box {
-  static constexpr int num_variables = N;
-  static constexpr int num_constraints = M;
-  static vec<N> lower_bounds() { return vec<N>::Constant(-inf); }
-  static vec<N> upper_bounds() { return vec<N>::Constant(inf); }
-};
 
 // --- Hock & Schittkowski (1981), equality-constrained problems -----------------------------------------------------
 
@@ -155,25 +124,6 @@ struct hs79 : free_box<5, 3> {
     return true;
   }
 };
-
-template <class Problem>
-typename gradient_projection<Problem>::options test_options() {
-  typename gradient_projection<Problem>::options o;
-  o.optimality_tolerance = 1e-8;
-  o.constraint_tolerance = 1e-10;
-  return o;
-}
-
-template <class Problem>
-auto run(const char* name, const Problem& problem, const vec<Problem::num_variables>& x0,
-         const typename gradient_projection<Problem>::options& opts = test_options<Problem>()) {
-  gradient_projection<Problem> solver(problem, opts);
-  const int failures_before = eigen_assert_failures;
-  auto result = solver.solve(x0);
-  EXPECT_EQ(eigen_assert_failures, failures_before) << name << ": an Eigen assertion failed";
-  std::printf("[%-12s] %s\n", name, result.message().c_str());
-  return result;
-}
 
 template <class Problem>
 void expect_hs(const char* name, const vec<Problem::num_variables>& x0, const vec<Problem::num_variables>& xstar,

@@ -1,24 +1,34 @@
 #pragma once
 /// \file Gradient projection with restoration (Jacob 1972), accelerated by a damped-BFGS metric, for small bounded
-/// equality-constrained non-linear programs (see concepts.hpp):
+/// constrained non-linear programs (see concepts.hpp):
 ///
-///     minimise f(x)  subject to  c(x) = 0,  lower <= x <= upper.
+///     minimise f(x)  subject to  c(x) = 0,  g(x) <= 0,  lower <= x <= upper.
 ///
-/// Each iteration, in scaled variables z = x / x_scale, constraints c / c_scale and objective f / f_scale:
-///   1. finite-difference gradient g and Jacobian J (central by default, one-sided near a bound);
-///   2. the step d solves the equality QP  min g'd + d'Bd/2  s.t.  J d = -c  (N&W eq. 18.9) with the variables
-///      that sit on a bound and whose step would leave the box held at zero (active set, N&W §16.7 / §18.6);
+/// Each iteration, in scaled variables z = x / x_scale, constraints c / c_scale, inequalities g / g_scale and
+/// objective f / f_scale:
+///   1. finite-difference gradient and Jacobians J of c and G of g (central by default, one-sided near a bound);
+///   2. the step d solves the equality QP  min grad_f'd + d'Bd/2  s.t.  J d = -c,  G_W d = -g_W  (N&W eq. 18.9)
+///      with the variables that sit on a bound and whose step would leave the box held at zero (active set,
+///      N&W §16.7 / §18.6). W is the working set of inequalities (N&W §16.5, Algorithm 16.3; §18.2 IQP): those
+///      violated or within constraint_tolerance of their bound; an inactive one whose linearisation g + G d <= 0
+///      the step violates is added (the most violated first), a working one whose multiplier has the wrong sign
+///      (nu < 0) is dropped and not taken back in that iteration, and the QP is solved again;
 ///      with B = L L' (Cholesky) and u = L' d it is the metric-B version of Jacob's step
 ///          u = -(I - Jt^+ Jt) L^-1 g  -  Jt^+ c,     Jt = J L^-T,
 ///      i.e. a null-space (projected-gradient) step plus the minimum-norm restoration step; Jt^+ is the
 ///      pseudo-inverse (one-sided Jacobi SVD), so a rank-deficient J degrades gracefully into least-squares
 ///      (Gauss-Newton) restoration;
-///   3. backtracking on the exact L1 merit  phi = f + mu ||c||_1  (N&W eq. 15.24, Algorithm 18.3), the full step
-///      followed by one second-order correction (N&W §15.5, eq. 15.36), trial points projected onto the box;
-///   4. damped BFGS update of B on the Lagrangian  L = f - lambda'c  (N&W Procedure 18.2);
+///   3. backtracking on the exact L1 merit  phi = f + mu (||c||_1 + sum max(0, g_i))  (N&W eq. 15.24,
+///      Algorithm 18.3), the full step followed by one second-order correction (N&W §15.5, eq. 15.36), trial points
+///      projected onto the box;
+///   4. damped BFGS update of B on the Lagrangian  L = f - lambda'c + nu'g  (N&W Procedure 18.2);
 ///   5. if the violation stops decreasing (or the line search fails while infeasible): Jacob's restoration step
-///      alone, d = -J^+ c, with backtracking on ||c||_1; when that cannot reduce ||c|| either (or J'c ~ 0 with
-///      c != 0) the problem is reported infeasible.
+///      alone, d = -A^+ v on the equalities and the violated (working) inequalities, with backtracking on the L1
+///      violation; when that cannot reduce it either (or A'v ~ 0 with v != 0: a stationary point of the squared
+///      violation) the problem is reported infeasible.
+/// Converged means the KKT conditions hold to the tolerances (N&W Theorem 12.1, eq. 12.34): ||P grad_f|| on the
+/// bounds and working inequalities that are active (|g_i| <= constraint_tolerance), nu_i >= 0 for those, the others
+/// with nu_i = 0 (complementarity), and the violation (equalities and max(0, g_i)) below constraint_tolerance.
 /// With `options::quasi_newton = false` B stays the identity and step 2 is exactly Jacob's projected gradient plus
 /// restoration,  d = -P g - J'(J J')^-1 c,  P = I - J'(J J')^-1 J.
 ///
@@ -28,13 +38,14 @@
 /// those changes (held variables are simply decoupled from it), costs O(N^3) per iteration with N of order 10..50
 /// (negligible next to an ODE-based evaluation), and is kept positive definite by Powell's damping.
 ///
-/// Multipliers follow grad f = J' lambda (least-squares estimate on the free variables), so lambda_k is the
-/// sensitivity d f* / d b_k of the optimum to a shift of constraint k to c_k(x) = b_k; the summary reports them in
-/// the problem's units.
+/// Multipliers follow grad f = J' lambda - G' nu (least-squares estimate on the free variables and the active
+/// inequalities), so lambda_k is the sensitivity d f* / d b_k of the optimum to a shift of constraint k to
+/// c_k(x) = b_k, and nu_i >= 0 is -d f* / d b_i for g_i(x) <= b_i; the summary reports both in the problem's units.
 ///
 /// No heap allocation in solve(): every vector and matrix is a fixed-size Eigen object owned by the solver.
 /// (Eigen limits a fixed-size object to 128 KiB, i.e. num_variables <= ~120.) The linear algebra lives in a base
-/// class templated on (num_variables, num_constraints) only, so problems of equal size share its code.
+/// class templated on (num_variables, num_constraints, num_inequalities) only, so problems of equal size share its
+/// code. Without inequalities every operation is the one of the equality-only solver (same iterates).
 ///
 /// References:
 ///   H. G. Jacob, "An engineering optimization method with application to STOL-aircraft approach and landing
@@ -64,12 +75,17 @@ struct no_iteration_callback {
 };
 
 /// Problem-independent part of gradient_projection: types, options, workspace and the linear algebra of one
-/// iteration. Templated on the dimensions only.
-template <int N, int M>
+/// iteration. Templated on the dimensions only. Internally the M equalities and K inequalities are stacked into
+/// R = M + K rows (values [c; g], Jacobian [J; G], multipliers [lambda; -nu]); a row of an inequality outside the
+/// working set is zero in the QP, so the pseudo-inverse gives it no step and a zero multiplier.
+template <int N, int M, int K>
 class gradient_projection_core {
+  static constexpr int R = M + K;
+
  public:
   using variables = vector<N>;
   using constraints = vector<M>;
+  using inequalities = vector<K>;
   using jacobian = Eigen::Matrix<double, M, N>;
 
   /// Finite-difference formula for g and J (N&W §8.1).
@@ -80,9 +96,9 @@ class gradient_projection_core {
 
   /// Why solve() stopped.
   enum class status {
-    converged,         ///< ||P g|| <= optimality_tolerance and ||c|| <= constraint_tolerance (scaled, inf-norms)
+    converged,         ///< KKT: ||P g|| and wrong-signed nu <= optimality_tolerance, violation <= constraint_tolerance
     iteration_limit,   ///< max_iterations steps taken
-    infeasible,        ///< the violation cannot be reduced: J'c ~ 0 with c != 0, or restoration failed
+    infeasible,        ///< the violation cannot be reduced: A'v ~ 0 with v != 0, or restoration failed
     stalled,           ///< (nearly) feasible, but the line search cannot decrease the merit function
     evaluation_failed  ///< evaluate() returned false / NaN at x0, or at every finite-difference point of a variable
   };
@@ -98,11 +114,11 @@ class gradient_projection_core {
     return "unknown";
   }
 
-  /// Solver settings. All norms are in scaled units: x / x_scale, c / c_scale, f / f_scale.
+  /// Solver settings. All norms are in scaled units: x / x_scale, c / c_scale, g / g_scale, f / f_scale.
   struct options {
     int max_iterations = 200;               ///< steps before status::iteration_limit (0: only evaluate x0)
     double optimality_tolerance = 1e-6;     ///< on ||P g||_inf, the projected scaled gradient
-    double constraint_tolerance = 1e-8;     ///< on ||c / c_scale||_inf
+    double constraint_tolerance = 1e-8;     ///< on ||c / c_scale||_inf and max(0, g / g_scale)
     double infeasibility_tolerance = 1e-6;  ///< infeasible when ||J'c||_inf <= this * ||c||_inf (c not small)
     difference_scheme differences = difference_scheme::central;
     /// h_i = fd_relative_step * max(|x_i|, x_scale_i); 0 selects 1e-4 (central) or 1e-5 (forward), near the
@@ -110,6 +126,7 @@ class gradient_projection_core {
     double fd_relative_step = 0.0;
     variables x_scale = variables::Ones();      ///< typical magnitude of each variable (> 0)
     constraints c_scale = constraints::Ones();  ///< typical magnitude of each constraint (> 0)
+    inequalities g_scale = inequalities::Ones();  ///< typical magnitude of each inequality (> 0)
     double f_scale = 1.0;                       ///< typical magnitude of the objective (> 0)
     double max_step = 10.0;                     ///< step limit: ||d||_2 in scaled variables is capped to this
     bool quasi_newton = true;                   ///< false: B = I throughout (Jacob's plain projected gradient)
@@ -129,18 +146,23 @@ class gradient_projection_core {
     double near_feasible_factor = 100.0;
   };
 
-  /// Outcome of solve(). x, f, c and multipliers are in the problem's units.
+  /// Outcome of solve(). x, f, c, g and multipliers are in the problem's units.
   struct summary {
     typename gradient_projection_core::status status = gradient_projection_core::status::evaluation_failed;
     variables x = variables::Zero();                ///< last accepted point
     double f = std::numeric_limits<double>::quiet_NaN();
     constraints c = constraints::Zero();
-    constraints multipliers = constraints::Zero();  ///< grad f = J' multipliers (least squares) at x
+    inequalities g = inequalities::Zero();          ///< inequality values at x (feasible: <= 0)
+    constraints multipliers = constraints::Zero();  ///< lambda of grad f = J' lambda - G' nu (least squares) at x
+    inequalities inequality_multipliers = inequalities::Zero();  ///< nu >= 0, zero for the inactive inequalities
     int iterations = 0;                             ///< steps taken
     int function_evaluations = 0;                   ///< calls to evaluate(), finite differences included
-    double constraint_violation = std::numeric_limits<double>::quiet_NaN();     ///< ||c / c_scale||_inf
-    double projected_gradient_norm = std::numeric_limits<double>::quiet_NaN();  ///< ||P g||_inf, scaled
+    /// max(||c / c_scale||_inf, max_i max(0, g_i / g_scale_i))
+    double constraint_violation = std::numeric_limits<double>::quiet_NaN();
+    /// ||P g||_inf (scaled projected gradient), or the largest wrong-signed (negative) scaled nu if larger
+    double projected_gradient_norm = std::numeric_limits<double>::quiet_NaN();
     int active_bounds = 0;                          ///< variables held at a bound at x
+    int active_inequalities = 0;                    ///< inequalities in the working set with |g_i| <= tolerance
 
     [[nodiscard]] bool converged() const noexcept { return status == gradient_projection_core::status::converged; }
 
@@ -151,6 +173,7 @@ class gradient_projection_core {
       os << "gradient_projection: " << to_string(status) << " after " << iterations << " iterations, "
          << function_evaluations << " evaluations; f = " << f << ", ||c|| = " << constraint_violation
          << ", ||Pg|| = " << projected_gradient_norm << ", active bounds = " << active_bounds;
+      if constexpr (K > 0) os << ", active inequalities = " << active_inequalities;
       return os.str();
     }
   };
@@ -158,11 +181,17 @@ class gradient_projection_core {
   [[nodiscard]] const options& settings() const noexcept { return opts_; }
 
  protected:
+  using rows = vector<R>;  // stacked [c; g]
+  using row_jacobian = Eigen::Matrix<double, R, N>;
   using matrix_nn = Eigen::Matrix<double, N, N>;
-  using matrix_nm = Eigen::Matrix<double, N, M>;
-  using matrix_mm = Eigen::Matrix<double, M, M>;
+  using matrix_nr = Eigen::Matrix<double, N, R>;
+  using matrix_rr = Eigen::Matrix<double, R, R>;
 
-  explicit gradient_projection_core(const options& opts) : opts_(opts) { validate(opts_); }
+  explicit gradient_projection_core(const options& opts) : opts_(opts) {
+    validate(opts_);
+    if constexpr (M > 0) scale_.template head<M>() = opts_.c_scale;
+    if constexpr (K > 0) scale_.template tail<K>() = opts_.g_scale;
+  }
 
   static void validate(const options& o) {
 #define LVTRAJ_GP_OPTION(field) "gradient_projection::options::" #field, o.field
@@ -189,6 +218,10 @@ class gradient_projection_core {
       if (!(std::isfinite(o.c_scale(i)) && o.c_scale(i) > 0.0))
         throw invalid_input(indexed_name("gradient_projection::options::c_scale", i), o.c_scale(i), "finite, > 0");
     }
+    for (int i = 0; i < K; ++i) {
+      if (!(std::isfinite(o.g_scale(i)) && o.g_scale(i) > 0.0))
+        throw invalid_input(indexed_name("gradient_projection::options::g_scale", i), o.g_scale(i), "finite, > 0");
+    }
   }
 
   /// Bounds lo_, hi_ and x0 must be set/valid: lo <= hi, no NaN, finite x0. x_ = x0 projected onto the box.
@@ -213,20 +246,30 @@ class gradient_projection_core {
     pg_norm_ = std::numeric_limits<double>::quiet_NaN();
     lambda_ls_.setConstant(std::numeric_limits<double>::quiet_NaN());
     active_count_ = 0;
+    active_inequality_count_ = 0;
   }
 
   // --- norms and merit --------------------------------------------------------------------------------------------
 
-  double violation_inf(const constraints& c) const {
-    if constexpr (M > 0) return c.cwiseQuotient(opts_.c_scale).template lpNorm<Eigen::Infinity>();
-    else return 0.0;
+  /// Scaled inf-norm violation: max(||c||_inf, max_i max(0, g_i)).
+  double violation_inf(const rows& c) const {
+    double v = 0.0;
+    if constexpr (M > 0)
+      v = c.template head<M>().cwiseQuotient(scale_.template head<M>()).template lpNorm<Eigen::Infinity>();
+    if constexpr (K > 0) v = std::max(v, c.template tail<K>().cwiseQuotient(scale_.template tail<K>()).maxCoeff());
+    return v;
   }
-  double violation_1(const constraints& c) const {
-    if constexpr (M > 0) return c.cwiseQuotient(opts_.c_scale).template lpNorm<1>();
-    else return 0.0;
+  /// L1 violation of scaled rows v: ||v_E||_1 + sum_i max(0, v_I,i) (the penalty term of N&W eq. 15.24).
+  template <class V>
+  static double l1_violation(const Eigen::MatrixBase<V>& v) {
+    if constexpr (R == 0) return 0.0;
+    else if constexpr (K == 0) return v.template lpNorm<1>();
+    else if constexpr (M == 0) return v.cwiseMax(0.0).sum();
+    else return v.template head<M>().template lpNorm<1>() + v.template tail<K>().cwiseMax(0.0).sum();
   }
-  /// Exact L1 penalty merit, scaled: phi = wf f / f_scale + mu ||c / c_scale||_1 (N&W eq. 15.24).
-  double merit(double f, const constraints& c, double wf, double mu) const {
+  double violation_1(const rows& c) const { return l1_violation(c.cwiseQuotient(scale_)); }
+  /// Exact L1 penalty merit, scaled: phi = wf f / f_scale + mu (||c||_1 + sum max(0, g_i)) (N&W eq. 15.24).
+  double merit(double f, const rows& c, double wf, double mu) const {
     return wf * f / opts_.f_scale + mu * violation_1(c);
   }
 
@@ -240,10 +283,10 @@ class gradient_projection_core {
     if (hi_(i) - lo_(i) < 4.0 * h) h = 0.25 * (hi_(i) - lo_(i));
     return h;
   }
-  /// Stores d f / d x_i and d c / d x_i (unscaled) as column i of the scaled g and J.
-  void set_partial(int i, double gi, const constraints& ji) {
+  /// Stores d f / d x_i and d [c; g] / d x_i (unscaled) as column i of the scaled gradient and [J; G].
+  void set_partial(int i, double gi, const rows& ji) {
     g_(i) = gi * opts_.x_scale(i) / opts_.f_scale;  // d(f/fs)/dz_i = df/dx_i * xs_i / fs
-    if constexpr (M > 0) J_.col(i) = ji.cwiseQuotient(opts_.c_scale) * opts_.x_scale(i);
+    if constexpr (R > 0) J_.col(i) = ji.cwiseQuotient(scale_) * opts_.x_scale(i);
   }
 
   // --- step -------------------------------------------------------------------------------------------------------
@@ -251,23 +294,35 @@ class gradient_projection_core {
   bool at_lower(int i) const { return x_(i) <= lo_(i); }
   bool at_upper(int i) const { return x_(i) >= hi_(i); }
 
-  /// QP step d_ (scaled), multipliers lambda_qp_ and active set held_. restoration: g = 0 and B = I, i.e. the
-  /// minimum-norm Gauss-Newton step on ||c|| (Jacob 1972).
+  /// Scaled value of inequality j.
+  double scaled_inequality(int j) const { return c_(M + j) / scale_(M + j); }
+
+  /// QP step d_ (scaled), multipliers lambda_qp_, active bounds held_ and working inequalities working_.
+  /// restoration: g = 0 and B = I, i.e. the minimum-norm Gauss-Newton step on the violation (Jacob 1972).
+  /// Each pass adds bounds, adds one inequality or drops one, and each inequality is dropped at most once, so
+  /// N + 2K + 1 passes reach a consistent active set.
   void compute_step(bool restoration) {
     for (int i = 0; i < N; ++i) held_[i] = !(hi_(i) > lo_(i));
-    for (int pass = 0; pass <= N; ++pass) {
+    for (int j = 0; j < K; ++j) {
+      working_[j] = scaled_inequality(j) >= -opts_.constraint_tolerance;  // violated or active
+      dropped_[j] = false;
+    }
+    for (int pass = 0; pass <= N + 2 * K; ++pass) {
       if (restoration || !opts_.quasi_newton) BF_.setIdentity();
       else BF_ = B_;
       if (restoration) gF_.setZero();
       else gF_ = g_;
-      if constexpr (M > 0) JF_ = J_;
+      if constexpr (R > 0) JF_ = J_;
+      for (int j = 0; j < K; ++j) {
+        if (!working_[j]) JF_.row(M + j).setZero();  // outside the working set: no row in the QP
+      }
       for (int i = 0; i < N; ++i) {
         if (!held_[i]) continue;  // held variable: decoupled from the others, d_i = 0
         BF_.row(i).setZero();
         BF_.col(i).setZero();
         BF_(i, i) = 1.0;
         gF_(i) = 0.0;
-        if constexpr (M > 0) JF_.col(i).setZero();
+        if constexpr (R > 0) JF_.col(i).setZero();
       }
       // BF_ <- L with B = L L'; on loss of positive definiteness to rounding, back to Jacob's metric.
       if (!cholesky_in_place(BF_)) {
@@ -277,11 +332,11 @@ class gradient_projection_core {
       }
       ghat_ = gF_;
       solve_lower_in_place(BF_, ghat_);  // ghat = L^-1 g
-      if constexpr (M > 0) {
+      if constexpr (R > 0) {
         JtT_ = JF_.transpose();
         solve_lower_in_place(BF_, JtT_);  // Jt' = L^-1 J'
         pseudo_inverse(JtT_, opts_.rank_tolerance, Jp_, svd_w_, svd_v_);  // Jt^+ = Jt'(Jt Jt')^-1 at full rank
-        cs_ = c_.cwiseQuotient(opts_.c_scale);
+        cs_ = c_.cwiseQuotient(scale_);  // rows outside the working set: zero columns of Jt^+, ignored
         tmp_m_.noalias() = JtT_.transpose() * ghat_;
         u_ = ghat_;
         u_.noalias() -= Jp_ * tmp_m_;      // P ghat = (I - Jt^+ Jt) ghat   (N&W eq. 16.32)
@@ -302,36 +357,84 @@ class gradient_projection_core {
           changed = true;
         }
       }
+      if constexpr (K > 0) {
+        if (!changed) changed = update_working_set(restoration);
+      }
       if (!changed) break;
     }
     const double norm = d_.norm();
     if (norm > opts_.max_step) d_ *= opts_.max_step / norm;
   }
 
-  /// Euclidean (scaled) projected gradient, least-squares multipliers and ||J'c|| on the free variables.
+  /// One change of the working set for the step d_ (N&W Algorithm 16.3): add the inactive inequality whose
+  /// linearisation g + G d <= 0 (N&W eq. 18.10) d violates most; if none, drop the working one (not violated
+  /// beyond the tolerance) with the most wrong-signed multiplier, nu = -lambda < 0 (N&W eq. 16.42). The restoration
+  /// step only adds: its multipliers carry no objective information. Returns whether the set changed.
+  bool update_working_set(bool restoration) {
+    int add = -1;
+    double worst = opts_.constraint_tolerance;
+    for (int j = 0; j < K; ++j) {
+      if (working_[j] || dropped_[j]) continue;
+      const double linearised = scaled_inequality(j) + J_.row(M + j).dot(d_);
+      if (linearised > worst) {
+        worst = linearised;
+        add = j;
+      }
+    }
+    if (add >= 0) {
+      working_[add] = true;
+      return true;
+    }
+    if (restoration) return false;
+    int drop = -1;
+    double most = 0.0;
+    for (int j = 0; j < K; ++j) {
+      if (!working_[j] || scaled_inequality(j) > opts_.constraint_tolerance) continue;
+      if (lambda_qp_(M + j) > most) {
+        most = lambda_qp_(M + j);
+        drop = j;
+      }
+    }
+    if (drop < 0) return false;
+    working_[drop] = false;
+    dropped_[drop] = true;
+    return true;
+  }
+
+  /// Euclidean (scaled) projected gradient, least-squares multipliers and ||A'v|| on the free variables, with
+  /// the equalities and the active working inequalities (|g_i| <= tolerance) as A; the other inequalities get
+  /// nu_i = 0 (complementarity, N&W eq. 12.34e).
   void compute_optimality() {
     gF_ = g_;
-    if constexpr (M > 0) JF_ = J_;
+    if constexpr (R > 0) JF_ = J_;
     active_count_ = 0;
+    active_inequality_count_ = 0;
+    for (int j = 0; j < K; ++j) {
+      if (working_[j] && scaled_inequality(j) >= -opts_.constraint_tolerance) ++active_inequality_count_;
+      else JF_.row(M + j).setZero();
+    }
     for (int i = 0; i < N; ++i) {
       if (!held_[i]) continue;
       ++active_count_;
       gF_(i) = 0.0;
-      if constexpr (M > 0) JF_.col(i).setZero();
+      if constexpr (R > 0) JF_.col(i).setZero();
     }
-    if constexpr (M > 0) {
+    if constexpr (R > 0) {
       JtT_ = JF_.transpose();
       pseudo_inverse(JtT_, opts_.rank_tolerance, Jpe_, svd_w_, svd_v_);
       lambda_ls_.noalias() = Jpe_.transpose() * gF_;  // lambda = argmin ||g - J' lambda|| = (J J')^-1 J g
       pg_ = gF_;
       pg_.noalias() -= JF_.transpose() * lambda_ls_;  // P g = g - J'(J J')^-1 J g   (N&W eq. 16.32)
-      cs_ = c_.cwiseQuotient(opts_.c_scale);
-      tmp_n_.noalias() = JF_.transpose() * cs_;       // grad of ||c||^2 / 2
+      cs_ = c_.cwiseQuotient(scale_);
+      if constexpr (K > 0) cs_.template tail<K>() = cs_.template tail<K>().cwiseMax(0.0);
+      tmp_n_.noalias() = JF_.transpose() * cs_;       // grad of (||c||^2 + ||max(0, g)||^2) / 2
       infeasibility_gradient_ = tmp_n_.template lpNorm<Eigen::Infinity>();
     } else {
       pg_ = gF_;
     }
     pg_norm_ = pg_.template lpNorm<Eigen::Infinity>();
+    // Dual feasibility nu = -lambda >= 0 of the active inequalities (N&W eq. 12.34d).
+    if constexpr (K > 0) pg_norm_ = std::max(pg_norm_, lambda_ls_.template tail<K>().maxCoeff());
   }
 
   /// Penalty parameter of the L1 merit. mu >= ||lambda||_inf makes d a descent direction of phi whenever J has
@@ -339,7 +442,7 @@ class gradient_projection_core {
   /// rule mu+ = max(||lambda||, (mu + ||lambda||) / 2) lets an early, too large mu relax again: a mu far above the
   /// multipliers makes phi reject good steps along curved constraints (Maratos effect, N&W §15.5).
   void update_penalty() {
-    if constexpr (M > 0) {
+    if constexpr (R > 0) {
       const double required = lambda_qp_.template lpNorm<Eigen::Infinity>();
       mu_ = std::max(required, 0.5 * (mu_ + required));
     }
@@ -351,18 +454,19 @@ class gradient_projection_core {
     s = (xout - x_).cwiseQuotient(opts_.x_scale);
   }
 
-  /// Sets xtrial_, strial_ for x_ + alpha d_ and returns the reduction of wf f + mu ||c||_1 predicted by the
-  /// linear model, -wf g's + mu (||c||_1 - ||c + J s||_1) (N&W eq. 18.29); NaN if the step is below step_tolerance.
+  /// Sets xtrial_, strial_ for x_ + alpha d_ and returns the reduction of the merit predicted by the linear model,
+  /// -wf g's + mu (v(c, g) - v(c + J s, g + G s)), v the L1 violation (N&W eq. 18.29); NaN if the step is below
+  /// step_tolerance.
   double prepare_trial(double alpha, double wf, double mu) {
     step_ = alpha * d_;
     trial_point(step_, xtrial_, strial_);
     if (strial_.template lpNorm<Eigen::Infinity>() <= opts_.step_tolerance)
       return std::numeric_limits<double>::quiet_NaN();
     double pred = -wf * g_.dot(strial_);
-    if constexpr (M > 0) {
-      cs_ = c_.cwiseQuotient(opts_.c_scale);
+    if constexpr (R > 0) {
+      cs_ = c_.cwiseQuotient(scale_);
       cs_.noalias() += J_ * strial_;
-      pred += mu * (violation_1(c_) - cs_.template lpNorm<1>());
+      pred += mu * (violation_1(c_) - l1_violation(cs_));
     }
     return pred;
   }
@@ -370,8 +474,8 @@ class gradient_projection_core {
   /// Sets xsoc_, ssoc_ for the second-order correction of the full step, d + dsoc with
   /// dsoc = -L^-T Jt^+ c(x + d) (N&W eq. 15.36), from the constraint values ctrial_ at x + d.
   void prepare_second_order_correction() {
-    if constexpr (M > 0) {
-      cs_ = ctrial_.cwiseQuotient(opts_.c_scale);
+    if constexpr (R > 0) {
+      cs_ = ctrial_.cwiseQuotient(scale_);
       u_soc_.noalias() = Jp_ * cs_;
       u_soc_ = -u_soc_;
       solve_lower_transpose_in_place(BF_, u_soc_);
@@ -388,7 +492,7 @@ class gradient_projection_core {
     return std::clamp(0.5 * pred / curvature, 0.1, 0.5) * alpha;
   }
 
-  void accept(const variables& x, double f, const constraints& c, const variables& s) {
+  void accept(const variables& x, double f, const rows& c, const variables& s) {
     x_ = x;
     f_ = f;
     c_ = c;
@@ -403,8 +507,8 @@ class gradient_projection_core {
 
   /// Damped BFGS on the Lagrangian (N&W Procedure 18.2), initial scaling by y'y / s'y (N&W eq. 6.20).
   void bfgs_update() {
-    y_ = g_ - g_prev_;  // y = grad L(x+, lambda) - grad L(x, lambda), L = f - lambda'c   (N&W eq. 18.13)
-    if constexpr (M > 0) {
+    y_ = g_ - g_prev_;  // y = grad L(x+, lambda) - grad L(x, lambda), L = f - lambda'[c; g]   (N&W eq. 18.13)
+    if constexpr (R > 0) {
       J_prev_ = J_ - J_prev_;
       y_.noalias() -= J_prev_.transpose() * lambda_prev_;
     }
@@ -427,31 +531,38 @@ class gradient_projection_core {
     out.status = why;
     out.x = x_;
     out.f = f_;
-    out.c = c_;
+    if constexpr (M > 0) out.c = c_.template head<M>();
+    if constexpr (K > 0) out.g = c_.template tail<K>();
     // lambda_x = f_scale * lambda_z / c_scale, from grad_z f / f_scale = J_z' lambda_z.
-    if constexpr (M > 0) out.multipliers = (opts_.f_scale * lambda_ls_).cwiseQuotient(opts_.c_scale);
+    if constexpr (M > 0)
+      out.multipliers = (opts_.f_scale * lambda_ls_.template head<M>()).cwiseQuotient(opts_.c_scale);
+    if constexpr (K > 0)  // nu = -lambda of the inequality rows
+      out.inequality_multipliers = (-opts_.f_scale * lambda_ls_.template tail<K>()).cwiseQuotient(opts_.g_scale);
     out.iterations = iterations;
     out.function_evaluations = nfev_;
     out.constraint_violation = violation;
     out.projected_gradient_norm = pg_norm_;
     out.active_bounds = active_count_;
+    out.active_inequalities = active_inequality_count_;
   }
 
   // --- state (all fixed-size, allocated with the solver) ----------------------------------------------------------
   options opts_;
+  rows scale_;  // [c_scale; g_scale]
   variables lo_, hi_, x_, xt_, xtrial_, xsoc_;
   double f_ = 0.0, ftrial_ = 0.0, fsoc_ = 0.0;
-  constraints c_, ctrial_, csoc_, cs_, tmp_m_;
+  rows c_, ctrial_, csoc_, cs_, tmp_m_;  // c_ etc.: [c; g] unscaled
   variables g_, g_prev_, gF_, ghat_, pg_, d_, u_, u_soc_, step_, s_, strial_, ssoc_, y_, r_, Bs_, tmp_n_;
-  jacobian J_, J_prev_, JF_;
-  matrix_nm JtT_, Jp_, Jpe_, svd_w_;
-  matrix_mm svd_v_;
+  row_jacobian J_, J_prev_, JF_;
+  matrix_nr JtT_, Jp_, Jpe_, svd_w_;
+  matrix_rr svd_v_;
   matrix_nn B_, BF_;  // BF_: metric with held variables decoupled, then its Cholesky factor L
-  constraints lambda_qp_, lambda_prev_, lambda_ls_;
+  rows lambda_qp_, lambda_prev_, lambda_ls_;
   std::array<bool, N> held_{};
+  std::array<bool, K> working_{}, dropped_{};  // working set of inequalities; dropped in this iteration
   double mu_ = 0.0, pg_norm_ = 0.0, infeasibility_gradient_ = 0.0;
   bool b_fresh_ = true;
-  int nfev_ = 0, active_count_ = 0;
+  int nfev_ = 0, active_count_ = 0, active_inequality_count_ = 0;
 };
 
 }  // namespace detail
@@ -462,21 +573,27 @@ class gradient_projection_core {
 ///     gradient_projection<my_problem>::options opts;          // x_scale, c_scale, tolerances, ...
 ///     gradient_projection solver(problem, opts);
 ///     auto result = solver.solve(x0);                         // or solve(x0, [](int k, double f, double viol) {})
-///     if (result.converged()) use(result.x, result.multipliers);
+///     if (result.converged()) use(result.x, result.multipliers, result.inequality_multipliers);
 ///     else log(result.message());                             // to_string(result.status) for the status alone
 ///
 /// A solver object owns its workspace: one object must not run two solve() calls concurrently.
 template <constrained_problem P>
-class gradient_projection : public detail::gradient_projection_core<P::num_variables, P::num_constraints> {
+class gradient_projection
+    : public detail::gradient_projection_core<P::num_variables, P::num_constraints, num_inequalities_v<P>> {
   static constexpr int N = P::num_variables;
   static constexpr int M = P::num_constraints;
-  using core = detail::gradient_projection_core<N, M>;
+  static constexpr int K = num_inequalities_v<P>;
+  static constexpr int R = M + K;
+  using core = detail::gradient_projection_core<N, M, K>;
+  using typename core::rows;
 
  public:
   static constexpr int num_variables = N;
   static constexpr int num_constraints = M;
+  static constexpr int num_inequalities = K;
   using typename core::constraints;
   using typename core::difference_scheme;
+  using typename core::inequalities;
   using typename core::jacobian;
   using typename core::options;
   using typename core::status;
@@ -490,7 +607,7 @@ class gradient_projection : public detail::gradient_projection_core<P::num_varia
   gradient_projection(const P&&, const options&) = delete;
 
   /// Minimise from x0 (projected onto the box). `callback(iteration, f, violation)` is called once per iterate,
-  /// iteration 0 being x0, with f unscaled and violation = ||c / c_scale||_inf.
+  /// iteration 0 being x0, with f unscaled and violation = max(||c / c_scale||_inf, max(0, g / g_scale)).
   /// \throws lvtraj::invalid_input if x0 is not finite, or a bound is NaN or lower > upper.
   template <class Callback = detail::no_iteration_callback>
   summary solve(const variables& x0, Callback&& callback = Callback{}) {
@@ -502,6 +619,7 @@ class gradient_projection : public detail::gradient_projection_core<P::num_varia
       this->fill(out, status::evaluation_failed, 0, std::numeric_limits<double>::quiet_NaN());
       out.f = std::numeric_limits<double>::quiet_NaN();
       out.c.setConstant(std::numeric_limits<double>::quiet_NaN());
+      out.g.setConstant(std::numeric_limits<double>::quiet_NaN());
       return out;
     }
 
@@ -528,8 +646,8 @@ class gradient_projection : public detail::gradient_projection_core<P::num_varia
       if (this->pg_norm_ <= opts_.optimality_tolerance && violation <= opts_.constraint_tolerance) break;
       if (give_up) return finish(out, give_up_status(violation), k, violation);
       if (k >= opts_.max_iterations) return finish(out, status::iteration_limit, k, violation);
-      // Stationary point of ||c||^2 / 2 that is not feasible (locally infeasible problem).
-      if (M > 0 && violation > opts_.constraint_tolerance &&
+      // Stationary point of the squared violation that is not feasible (locally infeasible problem).
+      if (R > 0 && violation > opts_.constraint_tolerance &&
           this->infeasibility_gradient_ <= opts_.infeasibility_tolerance * violation)
         return finish(out, status::infeasible, k, violation);
       // The violation must halve every restoration_trigger iterations while it is above the tolerance, otherwise
@@ -558,8 +676,8 @@ class gradient_projection : public detail::gradient_projection_core<P::num_varia
         }
         have_step = accepted;
       }
-      if (!accepted && M > 0 && violation > opts_.constraint_tolerance) {
-        this->compute_step(true);  // minimum-norm (Gauss-Newton) restoration step on ||c||_1 (Jacob 1972)
+      if (!accepted && R > 0 && violation > opts_.constraint_tolerance) {
+        this->compute_step(true);  // minimum-norm (Gauss-Newton) restoration step on the violation (Jacob 1972)
         accepted = line_search(0.0, 1.0);
         have_step = false;
         if (restoring && accepted && ++restoration_steps >= opts_.restoration_trigger &&
@@ -590,31 +708,39 @@ class gradient_projection : public detail::gradient_projection_core<P::num_varia
     return out;
   }
 
-  /// evaluate() with NaN treated as failure; counts calls.
-  bool evaluate(const variables& x, double& f, constraints& c) {
+  /// evaluate() into the stacked rows [c; g], with NaN treated as failure; counts calls.
+  bool evaluate(const variables& x, double& f, rows& c) {
     ++this->nfev_;
-    if (!problem_.evaluate(x, f, c)) return false;
-    if constexpr (M > 0) {
+    if constexpr (K == 0) {
+      if (!problem_.evaluate(x, f, c)) return false;
+    } else {
+      constraints ce;
+      inequalities gi;
+      if (!problem_.evaluate(x, f, ce, gi)) return false;
+      if constexpr (M > 0) c.template head<M>() = ce;
+      c.template tail<K>() = gi;
+    }
+    if constexpr (R > 0) {
       if (!c.allFinite()) return false;
     }
     return std::isfinite(f);
   }
 
-  /// f, c at x_ with component i replaced by v.
-  bool probe(int i, double v, double& f, constraints& c) {
+  /// f, [c; g] at x_ with component i replaced by v.
+  bool probe(int i, double v, double& f, rows& c) {
     this->xt_ = x_;
     this->xt_(i) = v;
     return evaluate(this->xt_, f, c);
   }
 
-  /// d f / d x_i and d c / d x_i (unscaled) with step h, from points inside the box.
-  bool partial(int i, double h, double& gi, constraints& ji) {
+  /// d f / d x_i and d [c; g] / d x_i (unscaled) with step h, from points inside the box.
+  bool partial(int i, double h, double& gi, rows& ji) {
     const double xi = x_(i);
     const bool up = xi + h <= hi_(i);
     const bool down = xi - h >= lo_(i);
     double f1 = 0.0, f2 = 0.0;
-    constraints c1, c2;
-    const auto one_sided = [&](double xp, double fp, const constraints& cp) {
+    rows c1, c2;
+    const auto one_sided = [&](double xp, double fp, const rows& cp) {
       const double step = xp - xi;  // the representable difference
       gi = (fp - f_) / step;        // forward / backward difference (N&W eq. 8.1)
       ji = (cp - c_) / step;
@@ -653,24 +779,24 @@ class gradient_projection : public detail::gradient_projection_core<P::num_varia
     return false;
   }
 
-  /// Scaled g and J at x_ (N&W §8.1); false if some variable could not be differenced at all.
+  /// Scaled gradient and [J; G] at x_ (N&W §8.1); false if some variable could not be differenced at all.
   bool differentiate() {
     for (int i = 0; i < N; ++i) {
       double gi = 0.0;
-      constraints ji = constraints::Zero();
+      rows ji = rows::Zero();
       if (hi_(i) > lo_(i) && !partial(i, this->fd_step(i), gi, ji)) return false;
       this->set_partial(i, gi, ji);
     }
     return true;
   }
 
-  /// Backtracking on phi = wf f + mu ||c||_1 along the projected path (N&W Algorithm 18.3), with one second-order
+  /// Backtracking on phi = wf f + mu v(c, g) along the projected path (N&W Algorithm 18.3), with one second-order
   /// correction of the full step. On success x_, f_, c_ and s_ (the scaled step taken) are updated.
   bool line_search(double wf, double mu) {
     const double phi0 = this->merit(f_, c_, wf, mu);
     // Noise floor: relative to f, and absolute (per constraint, in units of c_scale) for c.
     const double allowance =
-        2.0 * opts_.function_noise * (wf * std::abs(f_) / opts_.f_scale + mu * (M + this->violation_1(c_)));
+        2.0 * opts_.function_noise * (wf * std::abs(f_) / opts_.f_scale + mu * (R + this->violation_1(c_)));
     double alpha = 1.0;
     for (int t = 0; t < opts_.max_line_search_steps; ++t) {
       const double pred = this->prepare_trial(alpha, wf, mu);
@@ -687,7 +813,7 @@ class gradient_projection : public detail::gradient_projection_core<P::num_varia
         this->accept(this->xtrial_, this->ftrial_, this->ctrial_, this->strial_);
         return true;
       }
-      if (M > 0 && t == 0 && ok && opts_.second_order_correction) {
+      if (R > 0 && t == 0 && ok && opts_.second_order_correction) {
         this->prepare_second_order_correction();
         if (evaluate(this->xsoc_, this->fsoc_, this->csoc_) && this->merit(this->fsoc_, this->csoc_, wf, mu) <= target) {
           this->accept(this->xsoc_, this->fsoc_, this->csoc_, this->ssoc_);

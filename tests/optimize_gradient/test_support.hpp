@@ -1,0 +1,66 @@
+#pragma once
+// Shared by the gradient_projection tests: Eigen heap allocations inside solve() are detected with
+// EIGEN_RUNTIME_NO_MALLOC. Eigen reports them through eigen_assert, which NDEBUG (Release) compiles out, so
+// eigen_assert is redirected to a counter; this header must therefore come before the first Eigen header (and be
+// included by every test TU of the executable, so that Eigen's inline functions are the same in all of them).
+inline int eigen_assert_failures = 0;
+#define EIGEN_RUNTIME_NO_MALLOC
+#define eigen_assert(x)                  \
+  do {                                   \
+    if (!(x)) ++eigen_assert_failures;   \
+  } while (false)
+
+#include <lvtraj/optimize/gradient_projection.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <limits>
+
+namespace lvtraj_test {
+
+using lvtraj::optimize::gradient_projection;
+template <int N>
+using vec = lvtraj::optimize::vector<N>;
+
+inline constexpr double inf = std::numeric_limits<double>::infinity();
+
+// Accuracy demanded in x (or f where x is not unique). The gradient comes from central differences with
+// h = 1e-4 * max(|x|, 1): truncation error h^2 |f'''| / 6 ~ 1e-9..1e-7 for these problems, rounding 1e-16 / h ~ 1e-12,
+// so the computed stationary point is displaced by ~1e-8..1e-7 / (curvature); the solver stops at ||Pg|| <= 1e-8
+// (tests) which adds ~1e-8. 1e-6 keeps a 10x margin over both while being 1000x tighter than forward differences
+// (error ~ sqrt(eps) ~ 1e-8 / h + h |f''| ~ 1e-5) could reach, i.e. it checks that the FD scheme, the projection
+// and the multipliers are right, not just that the iteration went somewhere near.
+inline constexpr double x_tolerance = 1e-6;
+
+// Unbounded variables; K inequalities (num_inequalities = 0 declared explicitly counts as none).
+template <int N, int M, int K = 0>
+struct free_box {
+  static constexpr int num_variables = N;
+  static constexpr int num_constraints = M;
+  static constexpr int num_inequalities = K;
+  static vec<N> lower_bounds() { return vec<N>::Constant(-inf); }
+  static vec<N> upper_bounds() { return vec<N>::Constant(inf); }
+};
+
+template <class Problem>
+typename gradient_projection<Problem>::options test_options() {
+  typename gradient_projection<Problem>::options o;
+  o.optimality_tolerance = 1e-8;
+  o.constraint_tolerance = 1e-10;
+  return o;
+}
+
+/// Solves from x0, checks that no Eigen assertion failed and prints the summary.
+template <class Problem>
+auto run(const char* name, const Problem& problem, const vec<Problem::num_variables>& x0,
+         const typename gradient_projection<Problem>::options& opts = test_options<Problem>()) {
+  gradient_projection<Problem> solver(problem, opts);
+  const int failures_before = eigen_assert_failures;
+  auto result = solver.solve(x0);
+  EXPECT_EQ(eigen_assert_failures, failures_before) << name << ": an Eigen assertion failed";
+  std::printf("[%-12s] %s\n", name, result.message().c_str());
+  return result;
+}
+
+}  // namespace lvtraj_test
