@@ -160,16 +160,16 @@ struct hs118 {
       f += 2.3 * a + 0.0001 * a * a + 1.7 * b + 0.0001 * b * b + 2.2 * c + 0.00015 * c * c;
     }
     const double upper[3] = {13, 14, 13};
-    int row = 0;
     for (int j = 1; j <= 4; ++j) {
       for (int i = 0; i < 3; ++i) {
+        const int row = 2 * (3 * (j - 1) + i);
         const double ramp = x(3 * j + i) - x(3 * (j - 1) + i) + 7;
-        g(row++) = -ramp;              // ramp >= 0
-        g(row++) = ramp - upper[i];    // ramp <= 13 or 14
+        g(row) = -ramp;                 // ramp >= 0
+        g(row + 1) = ramp - upper[i];   // ramp <= 13 or 14
       }
     }
     const double demand[5] = {60, 50, 70, 85, 100};
-    for (int k = 0; k < 5; ++k) g(row++) = demand[k] - x.segment<3>(3 * k).sum();
+    for (int k = 0; k < 5; ++k) g(24 + k) = demand[k] - x.segment<3>(3 * k).sum();
     return true;
   }
 };

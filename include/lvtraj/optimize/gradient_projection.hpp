@@ -9,10 +9,10 @@
 ///   1. finite-difference gradient and Jacobians J of c and G of g (central by default, one-sided near a bound);
 ///   2. the step d solves the equality QP  min grad_f'd + d'Bd/2  s.t.  J d = -c,  G_W d = -g_W  (N&W eq. 18.9)
 ///      with the variables that sit on a bound and whose step would leave the box held at zero (active set,
-///      N&W §16.7 / §18.6). W is the working set of inequalities (N&W §16.5, Algorithm 16.3; §18.2 IQP): those
-///      violated or within constraint_tolerance of their bound; an inactive one whose linearisation g + G d <= 0
-///      the step violates is added (the most violated first), a working one whose multiplier has the wrong sign
-///      (nu < 0) is dropped and not taken back in that iteration, and the QP is solved again;
+///      N&W §16.7 / §18.6). W is the working set of inequalities (N&W §16.5, Algorithm 16.3; §18.2 IQP): it starts
+///      with those within constraint_tolerance of their bound; one outside W whose linearisation g + G d <= 0 the
+///      step violates is added (the most violated first, one at a time), a working one whose multiplier has the
+///      wrong sign (nu < 0) is dropped and not taken back in that iteration, and the QP is solved again;
 ///      with B = L L' (Cholesky) and u = L' d it is the metric-B version of Jacob's step
 ///          u = -(I - Jt^+ Jt) L^-1 g  -  Jt^+ c,     Jt = J L^-T,
 ///      i.e. a null-space (projected-gradient) step plus the minimum-norm restoration step; Jt^+ is the
@@ -27,7 +27,7 @@
 ///      violation; when that cannot reduce it either (or A'v ~ 0 with v != 0: a stationary point of the squared
 ///      violation) the problem is reported infeasible.
 /// Converged means the KKT conditions hold to the tolerances (N&W Theorem 12.1, eq. 12.34): ||P grad_f|| on the
-/// bounds and working inequalities that are active (|g_i| <= constraint_tolerance), nu_i >= 0 for those, the others
+/// bounds and working inequalities that are active (g_i >= -constraint_tolerance), nu_i >= 0 for those, the others
 /// with nu_i = 0 (complementarity), and the violation (equalities and max(0, g_i)) below constraint_tolerance.
 /// With `options::quasi_newton = false` B stays the identity and step 2 is exactly Jacob's projected gradient plus
 /// restoration,  d = -P g - J'(J J')^-1 c,  P = I - J'(J J')^-1 J.
@@ -299,15 +299,18 @@ class gradient_projection_core {
 
   /// QP step d_ (scaled), multipliers lambda_qp_, active bounds held_ and working inequalities working_.
   /// restoration: g = 0 and B = I, i.e. the minimum-norm Gauss-Newton step on the violation (Jacob 1972).
-  /// Each pass adds bounds, adds one inequality or drops one, and each inequality is dropped at most once, so
-  /// N + 2K + 1 passes reach a consistent active set.
+  /// Each pass holds bounds, releases bounds, adds one inequality or drops one; a released bound is not held again
+  /// and a dropped inequality not added again in the iteration, so the passes end (at most 2N + 2K + 1).
   void compute_step(bool restoration) {
-    for (int i = 0; i < N; ++i) held_[i] = !(hi_(i) > lo_(i));
+    for (int i = 0; i < N; ++i) {
+      held_[i] = !(hi_(i) > lo_(i));
+      released_[i] = false;
+    }
     for (int j = 0; j < K; ++j) {
-      working_[j] = scaled_inequality(j) >= -opts_.constraint_tolerance;  // violated or active
+      working_[j] = std::abs(scaled_inequality(j)) <= opts_.constraint_tolerance;  // active
       dropped_[j] = false;
     }
-    for (int pass = 0; pass <= N + 2 * K; ++pass) {
+    for (int pass = 0; pass <= N + (K > 0 ? N + 2 * K : 0); ++pass) {
       if (restoration || !opts_.quasi_newton) BF_.setIdentity();
       else BF_ = B_;
       if (restoration) gF_.setZero();
@@ -351,7 +354,7 @@ class gradient_projection_core {
       solve_lower_transpose_in_place(BF_, d_);  // d = L^-T u
       bool changed = false;
       for (int i = 0; i < N; ++i) {
-        if (held_[i]) continue;
+        if (held_[i] || released_[i]) continue;
         if ((at_lower(i) && d_(i) < 0.0) || (at_upper(i) && d_(i) > 0.0)) {
           held_[i] = true;  // on a bound and moving out of the box: hold (N&W §16.7)
           changed = true;
@@ -366,11 +369,32 @@ class gradient_projection_core {
     if (norm > opts_.max_step) d_ *= opts_.max_step / norm;
   }
 
-  /// One change of the working set for the step d_ (N&W Algorithm 16.3): add the inactive inequality whose
-  /// linearisation g + G d <= 0 (N&W eq. 18.10) d violates most; if none, drop the working one (not violated
-  /// beyond the tolerance) with the most wrong-signed multiplier, nu = -lambda < 0 (N&W eq. 16.42). The restoration
-  /// step only adds: its multipliers carry no objective information. Returns whether the set changed.
+  /// Bound multiplier of held variable i in the QP, scaled so that > 0 is the wrong sign: z = grad + B d - A'lambda
+  /// (N&W eq. 16.37) is >= 0 at a lower and <= 0 at an upper bound.
+  double wrong_bound_sign(int i, const variables& z) const { return at_lower(i) ? -z(i) : z(i); }
+
+  /// One change of the active set for the step d_ (N&W Algorithm 16.3), used with inequalities only: add the
+  /// inequality outside W whose linearisation g + G d <= 0 (N&W eq. 18.10) d violates most (one at a time, so that
+  /// violated inequalities that cannot all be tight are not forced to be); if none, drop the working inequality
+  /// (nu = -lambda < 0) or release the held bound with the most wrong-signed multiplier (N&W eq. 16.42): without it
+  /// the step keeps to its side strictly (N&W Theorem 16.5). In restoration the QP is min |d|^2 / 2 on the same
+  /// constraints. Returns whether the set changed.
   bool update_working_set(bool restoration) {
+    // A working inequality whose linearisation the step still violates cannot be met with the held bounds: release
+    // the held variables along which moving into the box decreases it.
+    bool released = false;
+    for (int j = 0; j < K; ++j) {
+      if (!working_[j] || !(scaled_inequality(j) + J_.row(M + j).dot(d_) > opts_.constraint_tolerance)) continue;
+      for (int i = 0; i < N; ++i) {
+        if (!held_[i] || !(hi_(i) > lo_(i))) continue;
+        if ((at_lower(i) && J_(M + j, i) < 0.0) || (at_upper(i) && J_(M + j, i) > 0.0)) {
+          held_[i] = false;
+          released_[i] = true;
+          released = true;
+        }
+      }
+    }
+    if (released) return true;
     int add = -1;
     double worst = opts_.constraint_tolerance;
     for (int j = 0; j < K; ++j) {
@@ -385,15 +409,31 @@ class gradient_projection_core {
       working_[add] = true;
       return true;
     }
-    if (restoration) return false;
-    int drop = -1;
+    int drop = -1, release = -1;
     double most = 0.0;
     for (int j = 0; j < K; ++j) {
-      if (!working_[j] || scaled_inequality(j) > opts_.constraint_tolerance) continue;
+      if (!working_[j]) continue;
       if (lambda_qp_(M + j) > most) {
         most = lambda_qp_(M + j);
         drop = j;
       }
+    }
+    // z = g + B d - A'lambda on the held variables, with the metric of the step
+    if (restoration || !opts_.quasi_newton) tmp_n_ = d_;
+    else tmp_n_.noalias() = B_ * d_;
+    if (!restoration) tmp_n_ += g_;
+    tmp_n_.noalias() -= J_.transpose() * lambda_qp_;
+    for (int i = 0; i < N; ++i) {
+      if (!held_[i] || !(hi_(i) > lo_(i))) continue;
+      if (wrong_bound_sign(i, tmp_n_) > most) {
+        most = wrong_bound_sign(i, tmp_n_);
+        release = i;
+      }
+    }
+    if (release >= 0) {
+      held_[release] = false;
+      released_[release] = true;
+      return true;
     }
     if (drop < 0) return false;
     working_[drop] = false;
@@ -426,15 +466,30 @@ class gradient_projection_core {
       pg_ = gF_;
       pg_.noalias() -= JF_.transpose() * lambda_ls_;  // P g = g - J'(J J')^-1 J g   (N&W eq. 16.32)
       cs_ = c_.cwiseQuotient(scale_);
-      if constexpr (K > 0) cs_.template tail<K>() = cs_.template tail<K>().cwiseMax(0.0);
-      tmp_n_.noalias() = JF_.transpose() * cs_;       // grad of (||c||^2 + ||max(0, g)||^2) / 2
+      if constexpr (K > 0) {  // grad of (||c||^2 + ||max(0, g)||^2) / 2, every violated inequality included
+        cs_.template tail<K>() = cs_.template tail<K>().cwiseMax(0.0);
+        tmp_n_.noalias() = J_.transpose() * cs_;
+        for (int i = 0; i < N; ++i) {
+          if (held_[i]) tmp_n_(i) = 0.0;
+        }
+      } else {
+        tmp_n_.noalias() = JF_.transpose() * cs_;  // grad of ||c||^2 / 2
+      }
       infeasibility_gradient_ = tmp_n_.template lpNorm<Eigen::Infinity>();
     } else {
       pg_ = gF_;
     }
     pg_norm_ = pg_.template lpNorm<Eigen::Infinity>();
-    // Dual feasibility nu = -lambda >= 0 of the active inequalities (N&W eq. 12.34d).
-    if constexpr (K > 0) pg_norm_ = std::max(pg_norm_, lambda_ls_.template tail<K>().maxCoeff());
+    // Dual feasibility (N&W eq. 12.34d): nu = -lambda >= 0 of the active inequalities and the bound multipliers
+    // z = grad f - A'lambda of the held variables.
+    if constexpr (K > 0) {
+      pg_norm_ = std::max(pg_norm_, lambda_ls_.template tail<K>().maxCoeff());
+      tmp_n_ = g_;
+      tmp_n_.noalias() -= J_.transpose() * lambda_ls_;
+      for (int i = 0; i < N; ++i) {
+        if (held_[i] && hi_(i) > lo_(i)) pg_norm_ = std::max(pg_norm_, wrong_bound_sign(i, tmp_n_));
+      }
+    }
   }
 
   /// Penalty parameter of the L1 merit. mu >= ||lambda||_inf makes d a descent direction of phi whenever J has
@@ -558,7 +613,7 @@ class gradient_projection_core {
   matrix_rr svd_v_;
   matrix_nn B_, BF_;  // BF_: metric with held variables decoupled, then its Cholesky factor L
   rows lambda_qp_, lambda_prev_, lambda_ls_;
-  std::array<bool, N> held_{};
+  std::array<bool, N> held_{}, released_{};  // held at a bound; released from one in this iteration
   std::array<bool, K> working_{}, dropped_{};  // working set of inequalities; dropped in this iteration
   double mu_ = 0.0, pg_norm_ = 0.0, infeasibility_gradient_ = 0.0;
   bool b_fresh_ = true;
