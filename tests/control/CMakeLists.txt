@@ -1,1 +1,2 @@
-lvtraj_add_test(test_control polynomial_pitch_test.cpp costate_free_test.cpp)
+lvtraj_add_test(test_control polynomial_pitch_test.cpp costate_free_test.cpp steering_families_test.cpp)
+lvtraj_add_test(test_control_flight steering_flight_test.cpp)

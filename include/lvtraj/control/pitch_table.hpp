@@ -1,12 +1,13 @@
 #pragma once
-/// \file Piecewise-linear pitch table: beta(t) interpolated linearly between N knots, held at the end values.
+/// \file Piecewise-linear pitch table: beta(t) interpolated linearly between N knots, held at the end values, and a
+/// constant yaw (control::angle_table has a yaw per knot).
 #include <array>
 #include <cstddef>
 #include <string>
 
+#include "lvtraj/control/interpolate.hpp"
 #include "lvtraj/control/steering.hpp"
 #include "lvtraj/core/error.hpp"
-#include "lvtraj/core/scalar.hpp"
 
 namespace lvtraj::control {
 
@@ -31,12 +32,7 @@ struct pitch_table {
 
   template <class Scalar>
   [[nodiscard]] Scalar pitch_at(const Scalar& t) const {
-    if (value(t) <= time.front()) return Scalar(pitch.front());
-    if (value(t) >= time.back()) return Scalar(pitch.back());
-    std::size_t k = 0;
-    while (value(t) >= time[k + 1]) ++k;
-    const Scalar s = (t - time[k]) / (time[k + 1] - time[k]);  // linear interpolation
-    return pitch[k] + s * (pitch[k + 1] - pitch[k]);
+    return detail::interpolate_linear(time, pitch, t);
   }
   template <class Scalar>
   [[nodiscard]] dynamics::thrust_angles<Scalar> angles(const steering_context<Scalar>& c, const Scalar*) const {

@@ -2,31 +2,77 @@
 /// \file The steering-law concept.
 ///
 /// A steering law S is an immutable policy that gives the thrust direction from time and state:
-///   - `S::extra_states` : int constant >= 0, states the law integrates itself (the costate-free law's beta and z).
-///     They are appended to the formulation's state at compile time and ride through the same stepper;
+///   - `S::extra_states` : int constant >= 0, states the law integrates itself (the costate-free law's beta and z,
+///     the primer vector). They are appended to the formulation's state at compile time and ride through the same
+///     stepper;
 ///   - `s.angles(ctx, extra)` : `dynamics::thrust_angles<Scalar>` (pitch above the local horizontal, yaw out of
-///     the orbit plane) from a `steering_context<Scalar>` and a pointer to its extra states;
-///   - when extra_states > 0: `s.derivative(ctx, extra, dextra)` writes their rates, and `s.initial_extra()`
-///     returns their values at lift-off (or at the start of a resumed flight);
+///     the instantaneous orbit plane of r and the inertial velocity) from a `steering_context<Scalar>` and a
+///     pointer to its extra states. The angles are the one output of every law; a law that naturally gives a
+///     direction (a primer vector) projects it on the context's local basis with `angles_along(ctx, d)`, which
+///     `dynamics::thrust_direction` inverts exactly;
+///   - when extra_states > 0: `s.derivative(ctx, extra, dextra)` writes their rates, and either
+///     `s.initial_extra()` returns their values at lift-off (or at the start of a resumed flight), or
+///     `s.initial_extra_at(ctx)` computes them from the state where the flight starts (the primer law scales its
+///     parameters by the local frame there);
+///   - optionally `S::needs_inertial_state` (a `static constexpr bool`): when true, the context's inertial vectors
+///     (position, velocity and the local basis in inertial coordinates) are filled; otherwise they are left
+///     uninitialised and cost nothing (the 1st formulation works in its local frame and never forms them);
+///   - optionally `s.on_phase_start(ctx, extra)`: called by the simulator at the start of every sub-phase it flies
+///     (the first included, after the initial values), with a double context at that instant, so that a law can
+///     (re)initialise its extra states when its phase begins (`control::by_phase`);
 ///   - optionally `s.breakpoints()`: a fixed-size std::array of times where the law has kinks; the simulator ends
 ///     steps there as it does at phase boundaries.
 #include <array>
+#include <cmath>
 #include <concepts>
+#include <cstddef>
 
 #include "lvtraj/dynamics/forces.hpp"
+#include "lvtraj/dynamics/kinematics.hpp"
 
 namespace lvtraj::control {
 
 template <class Scalar>
 struct steering_context {
-  Scalar t;            ///< [s] since lift-off
-  Scalar r;            ///< [m] geocentric distance
-  Scalar u;            ///< [m/s] radial inertial speed
-  Scalar v;            ///< [m/s] horizontal inertial speed
-  Scalar altitude;     ///< [m]
-  double mu;           ///< [m^3/s^2]
-  bool burning;        ///< an engine burns in this phase
+  Scalar t;             ///< [s] since lift-off
+  Scalar r;             ///< [m] geocentric distance
+  Scalar u;             ///< [m/s] radial inertial speed
+  Scalar v;             ///< [m/s] horizontal inertial speed
+  Scalar altitude;      ///< [m]
+  double mu;            ///< [m^3/s^2]
+  bool burning;         ///< an engine burns in this phase
+  std::size_t phase;    ///< running sub-phase index, counted over all elements from 0 (as initial_condition::first_phase)
+  double phase_start;   ///< [s] since lift-off, when the law's phase started: the current sub-phase for a law flown
+                        ///< alone, the first sub-phase of its segment under control::by_phase
+  /// Inertial frame (X at longitude 0 at t = 0, Z north), filled only for laws with `needs_inertial_state`.
+  dynamics::vec3<Scalar> position;  ///< [m]
+  dynamics::vec3<Scalar> velocity;  ///< [m/s], inertial
+  dynamics::vec3<Scalar> up;        ///< local vertical, position / r
+  dynamics::vec3<Scalar> e_theta;   ///< local horizontal along the inertial velocity, in the orbit plane
+  dynamics::vec3<Scalar> e_h;       ///< orbit normal, up x e_theta (positive yaw points here)
+
+  /// [s] since the law's phase started.
+  [[nodiscard]] Scalar time_in_phase() const { return t - phase_start; }
 };
+
+/// True when the law reads the context's inertial vectors (`S::needs_inertial_state`).
+template <class S>
+inline constexpr bool needs_inertial_state = [] {
+  if constexpr (requires { S::needs_inertial_state; }) return static_cast<bool>(S::needs_inertial_state);
+  else return false;
+}();
+
+/// Pitch and yaw of the unit direction d (inertial coordinates) in the context's local basis: the inverse of
+/// dynamics::thrust_direction, d = sin(beta) cos(delta) up + cos(beta) cos(delta) e_theta + sin(delta) e_h.
+/// Needs a context with inertial vectors. The yaw lies in [-90, 90] deg.
+template <class Scalar>
+[[nodiscard]] dynamics::thrust_angles<Scalar> angles_along(const steering_context<Scalar>& c,
+                                                          const dynamics::vec3<Scalar>& d) {
+  using std::asin;
+  using std::atan2;
+  const Scalar along_h = d.dot(c.e_h);
+  return {atan2(d.dot(c.up), d.dot(c.e_theta)), asin(along_h > 1 ? Scalar(1) : (along_h < -1 ? Scalar(-1) : along_h))};
+}
 
 template <class S>
 concept steering_law = requires {
@@ -35,7 +81,18 @@ concept steering_law = requires {
   { s.angles(c, extra) } -> std::same_as<dynamics::thrust_angles<double>>;
 } && (S::extra_states == 0 || requires(const S& s, const steering_context<double>& c, const double* x, double* dx) {
   s.derivative(c, x, dx);
+} && (requires(const S& s) {
   { s.initial_extra() } -> std::convertible_to<std::array<double, S::extra_states>>;
-});
+} || requires(const S& s, const steering_context<double>& c) {
+  { s.initial_extra_at(c) } -> std::convertible_to<std::array<double, S::extra_states>>;
+}));
+
+/// The law's extra states where a flight (or its segment) starts in context c: initial_extra_at(c) if the law has
+/// it, else initial_extra().
+template <class S>
+[[nodiscard]] std::array<double, S::extra_states> start_extra(const S& s, const steering_context<double>& c) {
+  if constexpr (requires { s.initial_extra_at(c); }) return s.initial_extra_at(c);
+  else return s.initial_extra();
+}
 
 }  // namespace lvtraj::control

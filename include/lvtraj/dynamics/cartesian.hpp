@@ -52,6 +52,12 @@ struct cartesian {
     return sqrt(s[x] * s[x] + s[y] * s[y] + s[z] * s[z]);
   }
 
+  /// The local frame of kinematics_of is the inertial frame itself.
+  template <class Scalar, class V>
+  [[nodiscard]] static Eigen::Matrix<Scalar, 3, 3> local_frame(const V&, const Scalar&, const earth::spherical&) {
+    return Eigen::Matrix<Scalar, 3, 3>::Identity();
+  }
+
   template <class V>
   [[nodiscard]] static cartesian_state to_cartesian(const V& s, double /*t*/, const earth::spherical&) {
     return {{s[x], s[y], s[z]}, {s[vx], s[vy], s[vz]}, s[mass]};

@@ -61,14 +61,26 @@ struct inertial_orbit_plane {
     return s[r];
   }
 
+  /// The local frame (up, e_theta, e_h) as the columns of a matrix in inertial coordinates (Eqs. 22-23): from the
+  /// node (RAAN), the inclination and the argument of latitude.
+  template <class Scalar, class V>
+  [[nodiscard]] static Eigen::Matrix<Scalar, 3, 3> local_frame(const V& s, const Scalar& /*t*/, const earth::spherical&) {
+    using std::cos;
+    using std::sin;
+    const Scalar cO = cos(s[raan]), sO = sin(s[raan]);
+    const Scalar ci = cos(s[inclination]), si = sin(s[inclination]);
+    const Scalar cw = cos(s[arg_latitude]), sw = sin(s[arg_latitude]);
+    Eigen::Matrix<Scalar, 3, 3> F;
+    F.col(0) << cO * cw - sO * sw * ci, sO * cw + cO * sw * ci, sw * si;     // radial unit vector
+    F.col(1) << -cO * sw - sO * cw * ci, -sO * sw + cO * cw * ci, cw * si;   // in-plane horizontal
+    F.col(2) << sO * si, -cO * si, ci;                                       // orbit normal
+    return F;
+  }
+
   template <class V>
-  [[nodiscard]] static cartesian_state to_cartesian(const V& s, double /*t*/, const earth::spherical&) {
-    const double cO = std::cos(s[raan]), sO = std::sin(s[raan]);
-    const double ci = std::cos(s[inclination]), si = std::sin(s[inclination]);
-    const double cw = std::cos(s[arg_latitude]), sw = std::sin(s[arg_latitude]);
-    const Eigen::Vector3d up(cO * cw - sO * sw * ci, sO * cw + cO * sw * ci, sw * si);       // radial unit vector
-    const Eigen::Vector3d e_theta(-cO * sw - sO * cw * ci, -sO * sw + cO * cw * ci, cw * si);// in-plane horizontal
-    return {s[r] * up, s[u] * up + s[v] * e_theta, s[mass]};
+  [[nodiscard]] static cartesian_state to_cartesian(const V& s, double t, const earth::spherical& e) {
+    const Eigen::Matrix3d F = local_frame<double>(s, t, e);
+    return {s[r] * F.col(0), s[u] * F.col(0) + s[v] * F.col(1), s[mass]};
   }
   template <class V>
   static void from_cartesian(const cartesian_state& c, double /*t*/, const earth::spherical&, V& s) {

@@ -76,15 +76,28 @@ struct planet_fixed {
     return s[r];
   }
 
+  /// The local frame (up, east, north) as the columns of a matrix in inertial coordinates, at the inertial
+  /// longitude xi + omega_E t (Eqs. 22-23).
+  template <class Scalar, class V>
+  [[nodiscard]] static Eigen::Matrix<Scalar, 3, 3> local_frame(const V& s, const Scalar& t, const earth::spherical& e) {
+    using std::cos;
+    using std::sin;
+    const Scalar lam = s[longitude] + e.rotation_rate() * t;
+    const Scalar cl = cos(lam), sl = sin(lam), cp = cos(s[latitude]), sp = sin(s[latitude]);
+    Eigen::Matrix<Scalar, 3, 3> F;
+    F.col(0) << cp * cl, cp * sl, sp;         // up
+    F.col(1) << -sl, cl, Scalar(0);           // east
+    F.col(2) << -sp * cl, -sp * sl, cp;       // north
+    return F;
+  }
+
   template <class V>
   [[nodiscard]] static cartesian_state to_cartesian(const V& s, double t, const earth::spherical& e) {
-    const double lam = s[longitude] + e.rotation_rate() * t;
-    const double cl = std::cos(lam), sl = std::sin(lam), cp = std::cos(s[latitude]), sp = std::sin(s[latitude]);
-    const Eigen::Vector3d U(cp * cl, cp * sl, sp), E(-sl, cl, 0.0), N(-sp * cl, -sp * sl, cp);
+    const Eigen::Matrix3d F = local_frame<double>(s, t, e);
     const double cg = std::cos(s[flight_path]), sg = std::sin(s[flight_path]);
     const double cz = std::cos(s[heading]), sz = std::sin(s[heading]);
-    const Eigen::Vector3d R = s[r] * U;
-    const Eigen::Vector3d v_rel = s[speed] * (sg * U + cg * cz * E + cg * sz * N);
+    const Eigen::Vector3d R = s[r] * F.col(0);
+    const Eigen::Vector3d v_rel = s[speed] * (sg * F.col(0) + cg * cz * F.col(1) + cg * sz * F.col(2));
     const Eigen::Vector3d w_cross_r(-e.rotation_rate() * R[1], e.rotation_rate() * R[0], 0.0);
     return {R, v_rel + w_cross_r, s[mass]};
   }

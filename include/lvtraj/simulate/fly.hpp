@@ -92,7 +92,7 @@ class flight {
     if constexpr (has_startup_chart<Formulation>) startup_ = !Formulation::regular(c0, env_.planet, opt_.planet_fixed_min_horizontal_speed);
     if (startup_) dynamics::cartesian::from_cartesian(c0, t_, env_.planet, x_);
     else Formulation::from_cartesian(c0, t_, env_.planet, x_);
-    if constexpr (Steering::extra_states > 0) {
+    if constexpr (requires { steering_.initial_extra(); }) {  // else initial_extra_at(), when the first phase starts
       const auto e = steering_.initial_extra();
       for (int j = 0; j < Steering::extra_states; ++j) x_[Formulation::size + j] = e[j];
     }
@@ -107,7 +107,10 @@ class flight {
     std::size_t k = 0;  // running sub-phase index
     boost::hana::for_each(vehicle_.elements, [&](const auto& el) {
       el.for_each_phase([&](const auto& ph) {
-        if (res_.status == status::ok && k >= first_phase_ && k < opt_.phase_limit) fly_phase(ph, element);
+        if (res_.status == status::ok && k >= first_phase_ && k < opt_.phase_limit) {
+          phase_ = k;
+          fly_phase(ph, element);
+        }
         ++k;
       });
       ++element;
@@ -161,6 +164,8 @@ class flight {
   void fly_phase(const vehicle::phase<Aero>& ph, int element) {
     set_mass(mass() - pending_drop_);
     pending_drop_ = 0.0;
+    phase_start_ = t_;
+    start_steering(ph);
     if (opt_.sample_interval > 0.0) res_.samples.push_back(observe(inertial(), t_, ph, x_));  // phase start
     const double t_end = t_ + ph.duration;
     // Interior boundaries: the fairing jettison (an event) and the steering law's breakpoints (kinks of the pitch
@@ -190,10 +195,30 @@ class flight {
     ++phase_index_;
   }
 
+  /// At a sub-phase start: the steering law's extra states from the state where the flight starts (a law with
+  /// initial_extra_at), then its on_phase_start hook (control::by_phase starts a segment's law there).
+  template <class Aero>
+  void start_steering(const vehicle::phase<Aero>& ph) {
+    constexpr bool at_start = requires(const control::steering_context<double>& c) { steering_.initial_extra_at(c); };
+    constexpr bool hook = requires(const control::steering_context<double>& c, double* e) { steering_.on_phase_start(c, e); };
+    if constexpr (at_start || hook) {
+      double* extra = x_.data() + Formulation::size;
+      const auto ctx = startup_ ? startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, t_}.context_at(x_, t_)
+                                : rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, t_}.context_at(x_, t_);
+      if constexpr (at_start) {
+        if (phase_ == first_phase_) {
+          const auto e = steering_.initial_extra_at(ctx);
+          for (int j = 0; j < Steering::extra_states; ++j) extra[j] = e[j];
+        }
+      }
+      if constexpr (hook) steering_.on_phase_start(ctx, extra);
+    }
+  }
+
   template <class Aero>
   void integrate_to(double t_end, const vehicle::phase<Aero>& ph) {
-    rhs_for<Aero> main{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations};
-    startup_rhs_for<Aero> start{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations};
+    rhs_for<Aero> main{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations, phase_, phase_start_};
+    startup_rhs_for<Aero> start{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations, phase_, phase_start_};
     if (startup_) start(x_, dxdt_, t_);
     else main(x_, dxdt_, t_);
     while (t_ < t_end) {
@@ -261,7 +286,7 @@ class flight {
                                const state_type& xs) const {
     state_type xc = xs;  // Cartesian chart, keeping the steering law's own states
     dynamics::cartesian::from_cartesian(c, t, env_.planet, xc);
-    startup_rhs_for<Aero> rhs{&env_, &ph.propulsion, ph.aero, &steering_, nullptr};
+    startup_rhs_for<Aero> rhs{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, phase_start_};
     state_type d;
     dynamics::force_sample<double> f{};
     rhs.eval(xc, d, t, &f);
@@ -269,7 +294,7 @@ class flight {
     const auto el = dynamics::elements_of(c, env_.planet);
     const double vr = k.v_relative.norm(), vi = k.v_inertial.norm();
     // axial: specific force projected on the thrust direction (drag and lift included)
-    const auto ctx = rhs.context(k, t);
+    const auto ctx = rhs.context(xc, k, t);
     const auto ang = steering_.angles(ctx, xc.data() + Formulation::size);
     const Eigen::Vector3d dir = dynamics::thrust_direction(k, ang);
     return {t,
@@ -303,6 +328,8 @@ class flight {
   std::size_t first_phase_ = 0;
   bool startup_ = false;
   int phase_index_ = 0;
+  std::size_t phase_ = 0;     // running sub-phase index of the phase being flown (the steering context's)
+  double phase_start_ = 0.0;  // [s] when it started
 };
 
 }  // namespace detail

@@ -30,10 +30,39 @@ struct phase_rhs {
   const Aero* aero;
   const Steering* steering;
   std::size_t* evaluations = nullptr;  ///< incremented per call when set
+  std::size_t phase = 0;               ///< running sub-phase index (the steering context's)
+  double phase_start = 0.0;            ///< [s] when this sub-phase started (the steering context's)
 
-  template <class Scalar>
-  [[nodiscard]] control::steering_context<Scalar> context(const dynamics::kinematics<Scalar>& k, const Scalar& t) const {
-    return {t, k.r, k.u, k.v, k.r - env->planet.radius(), env->planet.mu(), propulsion->burning()};
+  /// The steering law's view of the state x (in this formulation's chart) with kinematics k at time t. The inertial
+  /// vectors are formed only for a law that needs them (control::needs_inertial_state), from the formulation's
+  /// local frame.
+  template <class Scalar, class X>
+  [[nodiscard]] control::steering_context<Scalar> context(const X& x, const dynamics::kinematics<Scalar>& k,
+                                                         const Scalar& t) const {
+    control::steering_context<Scalar> c;
+    c.t = t;
+    c.r = k.r;
+    c.u = k.u;
+    c.v = k.v;
+    c.altitude = k.r - env->planet.radius();
+    c.mu = env->planet.mu();
+    c.burning = propulsion->burning();
+    c.phase = phase;
+    c.phase_start = phase_start;
+    if constexpr (control::needs_inertial_state<Steering>) {
+      const Eigen::Matrix<Scalar, 3, 3> frame = Formulation::local_frame(x, t, env->planet);
+      c.up = frame * k.up;
+      c.e_theta = frame * k.e_theta;
+      c.e_h = frame * k.e_h;
+      c.position = k.r * c.up;
+      c.velocity = frame * k.v_inertial;
+    }
+    return c;
+  }
+  /// The steering context at (x, t).
+  template <class Scalar, class X>
+  [[nodiscard]] control::steering_context<Scalar> context_at(const X& x, const Scalar& t) const {
+    return context(x, Formulation::kinematics_of(x, t, env->planet), t);
   }
 
   /// dx/dt at (x, t), written once against Scalar (double, or a dual number).
@@ -41,7 +70,7 @@ struct phase_rhs {
   void eval(const Eigen::Matrix<Scalar, n, 1>& x, Eigen::Matrix<Scalar, n, 1>& dxdt, const Scalar& t,
             dynamics::force_sample<Scalar>* forces = nullptr) const {
     const auto k = Formulation::kinematics_of(x, t, env->planet);
-    const auto ctx = context(k, t);
+    const auto ctx = context(x, k, t);
     const Scalar* extra = x.data() + Formulation::size;
     const auto angles = steering->angles(ctx, extra);
     const Scalar mass = x[Formulation::size - 1];

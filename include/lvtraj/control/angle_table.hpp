@@ -1,0 +1,103 @@
+#pragma once
+/// \file Piecewise-linear pitch AND yaw tables with free values at the nodes (issue 9, section 4): pitch beta(t) and
+/// yaw delta(t) interpolated linearly between N nodes (time since lift-off), held at the end values. The generalisation
+/// of control::pitch_table<N> (one yaw) to a yaw per node, so that the steering turns the launch azimuth and the
+/// orbit plane (dynamics/forces.hpp: delta is out of the instantaneous orbit plane).
+///
+/// Free initial direction: before the first node the direction is the first node's, so the vehicle may lift off
+/// tilted. Optionally a short vertical rise: with `vertical_rise = t_v > 0` the thrust is vertical (beta = 90 deg,
+/// delta = 0) up to t_v and turns linearly from there to the first node, as the implicit node (t_v, 90 deg, 0).
+///
+/// Parameter layout (a decision vector for the mission layer): `parameter_count = 2 N`,
+///   x = [pitch_node[0]_deg, ..., pitch_node[N-1]_deg, yaw_node[0]_deg, ..., yaw_node[N-1]_deg];
+/// the node times and the vertical rise are fixed settings, given to `from_parameters`.
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <numbers>
+#include <span>
+#include <string>
+
+#include "lvtraj/control/interpolate.hpp"
+#include "lvtraj/control/steering.hpp"
+#include "lvtraj/core/error.hpp"
+#include "lvtraj/core/scalar.hpp"
+#include "lvtraj/core/units.hpp"
+
+namespace lvtraj::control {
+
+template <std::size_t N>
+struct angle_table {
+  static_assert(N >= 1);
+  static constexpr int extra_states = 0;
+  static constexpr std::size_t parameter_count = 2 * N;
+  std::array<double, N> time{};   ///< [s] since lift-off, strictly increasing
+  std::array<double, N> pitch{};  ///< [rad] above the local horizontal, in [-90, 90] deg
+  std::array<double, N> yaw{};    ///< [rad] out of the orbit plane, in [-90, 90] deg
+  double vertical_rise = 0.0;     ///< [s] t_v: vertical up to t_v, then linear to the first node; 0: none
+
+  /// The name of decision variable i of the layout above, e.g. "pitch_node[3]_deg".
+  [[nodiscard]] static std::string parameter_name(std::size_t i) {
+    check::in_range("angle_table.parameter index", static_cast<double>(i), 0.0, static_cast<double>(parameter_count - 1));
+    return (i < N ? "pitch_node[" + std::to_string(i) : "yaw_node[" + std::to_string(i - N)) + "]_deg";
+  }
+  /// The law with node times `time`, vertical rise `vertical_rise` [s] and node values x (layout above, degrees).
+  /// \param x the decision vector, parameter_count values
+  [[nodiscard]] static angle_table from_parameters(const std::array<double, N>& time, std::span<const double> x,
+                                                   double vertical_rise = 0.0) {
+    if (x.size() != parameter_count) throw invalid_input("angle_table.parameters size", static_cast<double>(x.size()), "2 N");
+    angle_table t{time, {}, {}, vertical_rise};
+    for (std::size_t k = 0; k < N; ++k) {
+      t.pitch[k] = units::deg_to_rad(x[k]);
+      t.yaw[k] = units::deg_to_rad(x[N + k]);
+    }
+    t.validate();
+    return t;
+  }
+  /// This law's decision vector (layout above, degrees).
+  [[nodiscard]] std::array<double, parameter_count> parameters() const {
+    std::array<double, parameter_count> x{};
+    for (std::size_t k = 0; k < N; ++k) {
+      x[k] = units::rad_to_deg(pitch[k]);
+      x[N + k] = units::rad_to_deg(yaw[k]);
+    }
+    return x;
+  }
+
+  void validate() const {
+    const label me("angle_table");
+    constexpr double right = std::numbers::pi / 2;
+    for (std::size_t k = 0; k < N; ++k) {
+      const int i = static_cast<int>(k);
+      check::finite(me.at("time", i), time[k]);
+      check::in_range(me.at("pitch", i), pitch[k], -right, right);
+      check::in_range(me.at("yaw", i), yaw[k], -right, right);
+      if (k > 0 && !(time[k] > time[k - 1])) throw invalid_input(me.at("time", i).str(), time[k], "strictly increasing");
+    }
+    check::non_negative("angle_table.vertical_rise", vertical_rise);
+    if (vertical_rise > 0.0 && !(time.front() > vertical_rise))
+      throw invalid_input("angle_table.time[0]", time.front(), "> vertical_rise when there is a vertical rise");
+  }
+
+  template <class Scalar>
+  [[nodiscard]] dynamics::thrust_angles<Scalar> angles(const steering_context<Scalar>& c, const Scalar*) const {
+    if (vertical_rise > 0.0 && value(c.t) < time.front()) {
+      if (value(c.t) <= vertical_rise) return {Scalar(std::numbers::pi / 2), Scalar(0)};
+      const Scalar s = (c.t - vertical_rise) / (time.front() - vertical_rise);  // from the implicit node (t_v, 90 deg, 0)
+      return {std::numbers::pi / 2 + s * (pitch.front() - std::numbers::pi / 2), s * yaw.front()};
+    }
+    return {detail::interpolate_linear(time, pitch, c.t), detail::interpolate_linear(time, yaw, c.t)};
+  }
+  /// The nodes and the end of the vertical rise, where the angles have kinks: the simulator ends steps there
+  /// (without a vertical rise that entry is -infinity, which no flight reaches).
+  [[nodiscard]] std::array<double, N + 1> breakpoints() const noexcept {
+    std::array<double, N + 1> b{};
+    b[0] = vertical_rise > 0.0 ? vertical_rise : -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < N; ++k) b[k + 1] = time[k];
+    return b;
+  }
+};
+
+static_assert(steering_law<angle_table<2>>);
+
+}  // namespace lvtraj::control

@@ -1,0 +1,23 @@
+#pragma once
+/// \file Piecewise-linear interpolation on a fixed-size table of knots, held at the end values: the one kernel of
+/// the table steering laws (control::pitch_table, control::angle_table).
+#include <array>
+#include <cstddef>
+
+#include "lvtraj/core/scalar.hpp"
+
+namespace lvtraj::control::detail {
+
+/// y(t) interpolated linearly between the knots (time[k], y[k]) (time strictly increasing), y[0] before the first
+/// knot and y[N-1] after the last. A branch on value(t) only, so a dual-number t keeps its derivative.
+template <class Scalar, std::size_t N>
+[[nodiscard]] Scalar interpolate_linear(const std::array<double, N>& time, const std::array<double, N>& y, const Scalar& t) {
+  if (value(t) <= time.front()) return Scalar(y.front());
+  if (value(t) >= time.back()) return Scalar(y.back());
+  std::size_t k = 0;
+  while (value(t) >= time[k + 1]) ++k;
+  const Scalar s = (t - time[k]) / (time[k + 1] - time[k]);  // linear interpolation
+  return y[k] + s * (y[k + 1] - y[k]);
+}
+
+}  // namespace lvtraj::control::detail
