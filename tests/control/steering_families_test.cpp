@@ -198,6 +198,18 @@ TEST(PrimerVector, ParameterLayoutAndBadInput) {
   EXPECT_THROW((control::primer_vector{0.0, 0.0, {0.0, std::nan(""), 0.0}}.validate()), invalid_input);
 }
 
+TEST(CostateFreeScaled, TakesZ0FromTheStateWhereItStarts) {
+  const control::costate_free_scaled l{0.2, -1.7};
+  const auto c = context(0.0);
+  const auto e = l.initial_extra_at(c);
+  const auto ref = control::costate_free::from_scaled(0.2, -1.7, c.r, c.v);
+  EXPECT_EQ(e[0], ref.beta0);
+  EXPECT_EQ(e[1], ref.z0);
+  EXPECT_EQ(control::costate_free_scaled::parameter_name(1), "zhat0");
+  EXPECT_NEAR(control::costate_free_scaled::from_parameters(l.parameters()).beta0, 0.2, 1e-16);
+  EXPECT_THROW((control::costate_free_scaled{1.6, 0.0}.validate()), invalid_input);
+}
+
 // Two segments: a table up to sub-phase 1, a linear tangent law from sub-phase 2, then the primer law from 3.
 using chain = control::by_phase<control::angle_table<3>, control::linear_tangent, control::primer_vector>;
 const chain chained = control::make_by_phase({0, 2, 3}, table, control::linear_tangent{30 * deg, 0.002, 0.0, 0.0},

@@ -190,6 +190,30 @@ TEST(ByPhaseFlight, StartsThePrimerLawWhereItsSegmentStarts) {
   EXPECT_LT((whole.final_inertial.velocity - resumed.final_inertial.velocity).norm(), 1e-8);
 }
 
+TEST(ByPhaseFlight, FliesTheHybridMethodsTwoLawsInOneFlight) {
+  // The hybrid method's steering (mission/hybrid.hpp) as one law: the paper's program up to the coast, then the
+  // costate-free law with scaled parameters, its z_0 taken from the state at the coast start.
+  const control::costate_free_scaled vacuum{5 * deg, -1.2};
+  const auto chained = control::make_by_phase({0, vls1::coast_index}, vls1::paper_pitch(), vacuum);
+  const auto whole = simulate::fly<dynamics::inertial_orbit_plane>(vls1::make(), vls1::environment(), chained, tight());
+  ASSERT_TRUE(whole.ok());
+  const auto& coast_start = whole.events()[vls1::coast_index];
+  simulate::initial_condition ic{coast_start.t, coast_start.inertial, vls1::coast_index};
+  ic.state.mass = coast_start.mass_after;
+  // The hybrid method's way: costate_free::from_scaled at (r_0, horizontal inertial speed v_0) of the resume state.
+  const Eigen::Vector3d& R = ic.state.position;
+  const double r0 = R.norm(), u0 = ic.state.velocity.dot(R) / r0;
+  const double v0 = std::sqrt(ic.state.velocity.squaredNorm() - u0 * u0);
+  const auto law = control::costate_free::from_scaled(vacuum.beta0, vacuum.zhat0, r0, v0);
+  const auto resumed = simulate::fly<dynamics::inertial_orbit_plane>(vls1::make(), vls1::environment(), law, tight(), ic);
+  ASSERT_TRUE(resumed.ok());
+  constexpr int n = dynamics::inertial_orbit_plane::size;
+  // As for the primer law above: two vacuum integrations at 1e-12 from one state (beta is O(1) rad).
+  EXPECT_NEAR(whole.final_state[n], resumed.final_state[n], 1e-12);
+  EXPECT_LT((whole.final_inertial.position - resumed.final_inertial.position).norm(), 1e-5);
+  EXPECT_LT((whole.final_inertial.velocity - resumed.final_inertial.velocity).norm(), 1e-8);
+}
+
 // --- existing laws fly bit-identically -----------------------------------------------------------------------
 
 // VLS-1 under the paper's pitch program, default options, and the costate-free arc above: the final states printed

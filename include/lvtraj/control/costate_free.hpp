@@ -15,9 +15,13 @@
 /// so zhat_0 = -1 holds beta on the local horizontal and zhat_0 = -2 fixes the thrust direction in inertial space.
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <span>
+#include <string>
 
 #include "lvtraj/control/steering.hpp"
 #include "lvtraj/core/error.hpp"
+#include "lvtraj/core/units.hpp"
 
 namespace lvtraj::control {
 
@@ -63,5 +67,49 @@ struct costate_free {
 };
 
 static_assert(steering_law<costate_free>);
+
+/// The costate-free law with the scale-free parameters (beta_0, zhat_0), turned into z_0 where the law starts
+/// (initial_extra_at: at the start of the flight, or of its segment under control::by_phase) from the radius and
+/// horizontal inertial speed there. So it can fly the vacuum phases of a flight from lift-off, chained after an
+/// atmospheric law, where costate_free needs (r_0, v_0) in advance.
+///
+/// Parameter layout: `parameter_count = 2`, x = [beta0_deg, zhat0].
+struct costate_free_scaled {
+  static constexpr int extra_states = 2;  // [beta, z]
+  static constexpr std::size_t parameter_count = 2;
+  double beta0 = 0.0;  ///< [rad] pitch at the start, |beta_0| < 1.5
+  double zhat0 = 0.0;  ///< r_0 beta_dot_0 / v_0 - 1: -1 holds the local horizontal, -2 an inertially fixed direction
+
+  [[nodiscard]] static std::string parameter_name(std::size_t i) {
+    check::in_range("costate_free_scaled.parameter index", static_cast<double>(i), 0.0, parameter_count - 1.0);
+    return i == 0 ? "beta0_deg" : "zhat0";
+  }
+  [[nodiscard]] static costate_free_scaled from_parameters(std::span<const double> x) {
+    if (x.size() != parameter_count) throw invalid_input("costate_free_scaled.parameters size", static_cast<double>(x.size()), "2");
+    const costate_free_scaled l{units::deg_to_rad(x[0]), x[1]};
+    l.validate();
+    return l;
+  }
+  [[nodiscard]] std::array<double, parameter_count> parameters() const { return {units::rad_to_deg(beta0), zhat0}; }
+
+  void validate() const {
+    check::in_range("costate_free_scaled.beta0", beta0, -1.5, 1.5);
+    check::finite("costate_free_scaled.zhat0", zhat0);
+  }
+  /// The law at the state of c (r_0 = c.r, v_0 = c.v).
+  [[nodiscard]] costate_free at(const steering_context<double>& c) const { return costate_free::from_scaled(beta0, zhat0, c.r, c.v); }
+  [[nodiscard]] std::array<double, 2> initial_extra_at(const steering_context<double>& c) const { return at(c).initial_extra(); }
+
+  template <class Scalar>
+  [[nodiscard]] dynamics::thrust_angles<Scalar> angles(const steering_context<Scalar>& c, const Scalar* extra) const {
+    return costate_free{}.angles(c, extra);
+  }
+  template <class Scalar>
+  void derivative(const steering_context<Scalar>& c, const Scalar* extra, Scalar* dextra) const {
+    costate_free{}.derivative(c, extra, dextra);  // Eqs. 42-43: the states carry everything
+  }
+};
+
+static_assert(steering_law<costate_free_scaled>);
 
 }  // namespace lvtraj::control
