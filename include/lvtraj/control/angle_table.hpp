@@ -98,6 +98,6 @@ struct angle_table {
   }
 };
 
-static_assert(steering_law<angle_table<2>>);
+static_assert(steering_law<angle_table<2>> && parameterised<angle_table<2>>);
 
 }  // namespace lvtraj::control

@@ -110,6 +110,6 @@ struct costate_free_scaled {
   }
 };
 
-static_assert(steering_law<costate_free_scaled>);
+static_assert(steering_law<costate_free_scaled> && parameterised<costate_free_scaled>);
 
 }  // namespace lvtraj::control

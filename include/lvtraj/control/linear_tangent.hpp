@@ -64,6 +64,6 @@ struct linear_tangent {
   }
 };
 
-static_assert(steering_law<linear_tangent>);
+static_assert(steering_law<linear_tangent> && parameterised<linear_tangent>);
 
 }  // namespace lvtraj::control

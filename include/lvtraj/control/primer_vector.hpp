@@ -92,6 +92,6 @@ struct primer_vector {
   }
 };
 
-static_assert(steering_law<primer_vector>);
+static_assert(steering_law<primer_vector> && parameterised<primer_vector>);
 
 }  // namespace lvtraj::control

@@ -22,10 +22,22 @@
 ///     (re)initialise its extra states when its phase begins (`control::by_phase`);
 ///   - optionally `s.breakpoints()`: a fixed-size std::array of times where the law has kinks; the simulator ends
 ///     steps there as it does at phase boundaries.
+///
+/// Parameter layout (for a control parameterisation that maps a decision vector x to a law): each family with free
+/// parameters has `S::parameter_count`, `S::parameter_name(i)` (the unit in the name: "pitch_node[3]_deg",
+/// "tan_pitch_rate_per_s"; dimensionless names have none), `s.parameters()` (x of this law, a std::array) and
+/// `S::from_parameters(settings..., x)` (x a std::span of parameter_count values, validated; settings are the
+/// non-decision data, e.g. a table's node times). Modelled by `control::parameterised`:
+///   angle_table<N>      2 N  pitch_node[k]_deg (k < N), then yaw_node[k]_deg
+///   linear_tangent      4    pitch0_deg, tan_pitch_rate_per_s, yaw0_deg, yaw_rate_deg_per_s
+///   primer_vector       5    pitch0_deg, yaw0_deg, rate_up, rate_theta, rate_h (units of sqrt(mu / r0^3))
+///   costate_free_scaled 2    beta0_deg, zhat0
+/// control::by_phase concatenates nothing itself: the mission layer maps slices of x to each segment's law.
 #include <array>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <string>
 
 #include "lvtraj/dynamics/forces.hpp"
 #include "lvtraj/dynamics/kinematics.hpp"
@@ -86,6 +98,14 @@ concept steering_law = requires {
 } || requires(const S& s, const steering_context<double>& c) {
   { s.initial_extra_at(c) } -> std::convertible_to<std::array<double, S::extra_states>>;
 }));
+
+/// A law with the parameter layout above.
+template <class S>
+concept parameterised = requires(const S& s, std::size_t i) {
+  { S::parameter_count } -> std::convertible_to<std::size_t>;
+  { S::parameter_name(i) } -> std::convertible_to<std::string>;
+  { s.parameters() } -> std::convertible_to<std::array<double, S::parameter_count>>;
+};
 
 /// The law's extra states where a flight (or its segment) starts in context c: initial_extra_at(c) if the law has
 /// it, else initial_extra().
