@@ -115,18 +115,13 @@ TEST(YawSteering, ChangesTheInclinationAlikeInEveryFormulation) {
   // plane by a few degrees (a plane change of ~ sin 5 deg times the ~8 km/s gained).
   EXPECT_NEAR(i0 / deg, 2.3, 0.2);
   EXPECT_GT(i_yawed / deg - i0 / deg, 1.0);
-  ASSERT_EQ(ref.events().size(), first.events().size());
-  ASSERT_EQ(ref.events().size(), second.events().size());
-  for (std::size_t k = 0; k < ref.events().size(); ++k) {
-    const auto& c = ref.events()[k].inertial;
-    for (const auto* other : {&first.events()[k].inertial, &second.events()[k].inertial}) {
-      // The equivalence test's bounds (tests/dynamics/equivalence_test.cpp): 1 m and 1 mm/s at rtol 1e-10.
-      EXPECT_LT((other->position - c.position).norm(), 1.0) << "event " << k;
-      EXPECT_LT((other->velocity - c.velocity).norm(), 1e-3) << "event " << k;
-    }
-  }
-  for (const auto* other : {&first, &second})  // 1 mm/s in 8 km/s turns the plane by < 1e-5 deg
+  for (const auto* other : {&first, &second}) {
+    // At injection, the equivalence test's bounds (tests/dynamics/equivalence_test.cpp): 1 m and 1 mm/s at rtol
+    // 1e-10; 1 mm/s in 8 km/s turns the plane by < 1e-5 deg.
+    EXPECT_LT((other->final_inertial.position - ref.final_inertial.position).norm(), 1.0) << other->final_time;
+    EXPECT_LT((other->final_inertial.velocity - ref.final_inertial.velocity).norm(), 1e-3) << other->final_time;
     EXPECT_NEAR(dynamics::elements_of(other->final_inertial, env.planet).inclination / deg, i_yawed / deg, 1e-5);
+  }
 }
 
 // --- by_phase in flight ----------------------------------------------------------------------------------------

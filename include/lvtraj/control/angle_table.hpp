@@ -67,12 +67,10 @@ struct angle_table {
   void validate() const {
     const label me("angle_table");
     constexpr double right = std::numbers::pi / 2;
+    detail::validate_knots(me, time);
     for (std::size_t k = 0; k < N; ++k) {
-      const int i = static_cast<int>(k);
-      check::finite(me.at("time", i), time[k]);
-      check::in_range(me.at("pitch", i), pitch[k], -right, right);
-      check::in_range(me.at("yaw", i), yaw[k], -right, right);
-      if (k > 0 && !(time[k] > time[k - 1])) throw invalid_input(me.at("time", i).str(), time[k], "strictly increasing");
+      check::in_range(me.at("pitch", static_cast<int>(k)), pitch[k], -right, right);
+      check::in_range(me.at("yaw", static_cast<int>(k)), yaw[k], -right, right);
     }
     check::non_negative("angle_table.vertical_rise", vertical_rise);
     if (vertical_rise > 0.0 && !(time.front() > vertical_rise))

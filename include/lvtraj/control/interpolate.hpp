@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 
+#include "lvtraj/core/error.hpp"
 #include "lvtraj/core/scalar.hpp"
 
 namespace lvtraj::control::detail {
@@ -18,6 +19,16 @@ template <class Scalar, std::size_t N>
   while (value(t) >= time[k + 1]) ++k;
   const Scalar s = (t - time[k]) / (time[k + 1] - time[k]);  // linear interpolation
   return y[k] + s * (y[k + 1] - y[k]);
+}
+
+/// Checks a table's knot times: finite and strictly increasing ("<me>.time[k]" names a bad one).
+template <std::size_t N>
+void validate_knots(const label& me, const std::array<double, N>& time) {
+  for (std::size_t k = 0; k < N; ++k) {
+    const int i = static_cast<int>(k);
+    check::finite(me.at("time", i), time[k]);
+    if (k > 0 && !(time[k] > time[k - 1])) throw invalid_input(me.at("time", i).str(), time[k], "strictly increasing");
+  }
 }
 
 }  // namespace lvtraj::control::detail

@@ -21,12 +21,8 @@ struct pitch_table {
 
   void validate() const {
     const label me("pitch_table");
-    for (std::size_t k = 0; k < N; ++k) {
-      const int i = static_cast<int>(k);
-      check::finite(me.at("time", i), time[k]);
-      check::finite(me.at("pitch", i), pitch[k]);
-      if (k > 0 && !(time[k] > time[k - 1])) throw invalid_input(me.at("time", i).str(), time[k], "strictly increasing");
-    }
+    detail::validate_knots(me, time);
+    for (std::size_t k = 0; k < N; ++k) check::finite(me.at("pitch", static_cast<int>(k)), pitch[k]);
     check::finite("pitch_table.yaw", yaw);
   }
 
