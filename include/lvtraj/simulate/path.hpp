@@ -41,7 +41,7 @@ template <class Formulation, class Atmosphere, class Aero, class Steering>
 [[nodiscard]] path_point measure_path(const phase_rhs<Formulation, Atmosphere, Aero, Steering>& rhs,
                                       const state_vector<Formulation, Steering>& x, double t) {
   const auto k = Formulation::kinematics_of(x, t, rhs.env->planet);
-  const auto angles = rhs.steering->angles(rhs.context(k, t), x.data() + Formulation::size);
+  const auto angles = rhs.steering->angles(rhs.context(x, k, t), x.data() + Formulation::size);
   const auto f = dynamics::specific_force(*rhs.env, *rhs.propulsion, *rhs.aero, k, x[Formulation::size - 1], angles);
   const Eigen::Vector3d d = dynamics::thrust_direction(k, angles);
   const double v_rel = k.v_relative.norm();
