@@ -126,7 +126,7 @@ template <class Problem>
       else if constexpr (std::is_same_v<E, vehicle::coast>) return 0;
       else return 1;
     }();
-    for (int m = 0; m < members; ++m) {
+    if constexpr (members > 0) for (int m = 0; m < members; ++m) {
       stage_trade_factors t;
       t.stage = "element[" + std::to_string(k) + "]" + (members > 1 ? ".member[" + std::to_string(m) + "]" : "");
       auto factor = [&](stage_parameter q) {
