@@ -17,7 +17,7 @@
 ///   - `C::size` : int constant >= 1;
 ///   - `c.lower(model)`, `c.upper(model)`, `c.scale(model)` : `std::array<double, C::size>` from the model vehicle
 ///     (bounds in SI; the scale is a typical magnitude for the optimiser);
-///   - `c.name(k)` : `std::string_view`, the k-th variable's name with its unit ("payload_kg", "beta1_rad");
+///   - `c.name(k)` : convertible to `std::string`, the k-th variable's name with its unit ("payload_kg", "beta1_rad");
 ///   - a vehicle part: `c.apply(x, vehicle)` writes its variables (pointer to its slice) into a copy of the model;
 ///   - a steering part (exactly one per parameterisation): `C::steering_type` and `c.law(x, vehicle, start)`
 ///     returns the steering law for the vehicle as configured and the flight's start (nullopt: from the pad).
@@ -26,7 +26,7 @@
 /// and its flight result; `o.scale()` its typical magnitude; `O::name` what it is.
 #include <array>
 #include <concepts>
-#include <string_view>
+#include <string>
 
 #include "lvtraj/dynamics/kinematics.hpp"
 #include "lvtraj/earth/spherical.hpp"
@@ -47,7 +47,7 @@ concept control_part = requires { { C::size } -> std::convertible_to<int>; } && 
                          { c.lower(v) } -> std::same_as<std::array<double, C::size>>;
                          { c.upper(v) } -> std::same_as<std::array<double, C::size>>;
                          { c.scale(v) } -> std::same_as<std::array<double, C::size>>;
-                         { c.name(k) } -> std::convertible_to<std::string_view>;
+                         { c.name(k) } -> std::convertible_to<std::string>;
                        };
 
 /// A control part that steers (as opposed to one that changes the vehicle).

@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <numbers>
 #include <optional>
+#include <span>
+#include <string>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
@@ -144,6 +146,33 @@ struct costate_free_program {
   }
 };
 
+/// Any control::parameterised law as a steering part: x is the law's own parameter layout (control/steering.hpp:
+/// angle_table's node angles, linear_tangent's four, primer_vector's five), built by `make(x_span)`, which carries
+/// the law's fixed settings (node times, a vertical rise). Bounds and typical sizes are given per parameter.
+/// \tparam Make a callable (std::span<const double>) -> Law, e.g. a lambda capturing the node times
+template <control::parameterised Law, class Make>
+struct law_program {
+  using steering_type = Law;
+  static constexpr int size = static_cast<int>(Law::parameter_count);
+  Make make;
+  std::array<double, Law::parameter_count> min{}, max{}, typical{};
+
+  template <class V> [[nodiscard]] std::array<double, Law::parameter_count> lower(const V&) const { return min; }
+  template <class V> [[nodiscard]] std::array<double, Law::parameter_count> upper(const V&) const { return max; }
+  template <class V> [[nodiscard]] std::array<double, Law::parameter_count> scale(const V&) const { return typical; }
+  [[nodiscard]] static std::string name(int k) { return Law::parameter_name(static_cast<std::size_t>(k)); }
+  template <class V>
+  [[nodiscard]] steering_type law(const double* x, const V&, const std::optional<simulate::initial_condition>&) const {
+    return make(std::span<const double>(x, Law::parameter_count));
+  }
+};
+template <class Law, class Make>
+[[nodiscard]] law_program<Law, Make> make_law_program(Make make, const std::array<double, Law::parameter_count>& min,
+                                                      const std::array<double, Law::parameter_count>& max,
+                                                      const std::array<double, Law::parameter_count>& typical) {
+  return {std::move(make), min, max, typical};
+}
+
 /// A decision vector made of Parts, laid out in order; exactly one of them is a steering part.
 template <class... Parts>
 class controls {
@@ -175,8 +204,8 @@ class controls {
   template <class V> [[nodiscard]] variables upper(const V& v) const { return gather(v, [](const auto& p, const V& m) { return p.upper(m); }); }
   template <class V> [[nodiscard]] variables scale(const V& v) const { return gather(v, [](const auto& p, const V& m) { return p.scale(m); }); }
   /// The name of variable k (with its unit).
-  [[nodiscard]] std::string_view name(int k) const {
-    std::string_view out;
+  [[nodiscard]] std::string name(int k) const {
+    std::string out;
     for_each_part([&](const auto& p, int offset) {
       if (k >= offset && k < offset + std::decay_t<decltype(p)>::size) out = p.name(k - offset);
     });
