@@ -106,6 +106,16 @@ TEST(EllipticTarget, MaximumPayloadToA300By800KmOrbitInjectedAtPerigee) {
   EXPECT_NEAR(-s.f, 307.15, 0.01);
 }
 
+TEST(EvaluationFailure, NamesTheCauseAndReportsNoPayload) {
+  // 60 t of payload: lift-off thrust/weight below 1, the vehicle sinks back onto the pad.
+  auto x0 = direct_optimum().x;
+  x0[0] = 60000.0;
+  const auto r = mission::maximise_payload(direct(), x0);
+  EXPECT_EQ(r.summary.status, decltype(r)::solver::status::evaluation_failed);
+  EXPECT_NE(r.failure.find("ground impact"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("thrust/weight at lift-off 0."), std::string::npos) << r.failure;
+}
+
 TEST(TradeFactors, AgreeWithReoptimisationWithinTwoPercent) {
   const auto p = direct();
   const auto& d = direct_optimum();

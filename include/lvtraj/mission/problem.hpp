@@ -11,6 +11,8 @@
 /// derives its own configuration in plan_at(), so evaluate() is pure and thread safe (Pinocchio's model vs data).
 #include <array>
 #include <optional>
+#include <sstream>
+#include <string>
 #include <utility>
 
 #include "lvtraj/dynamics/cartesian.hpp"  // the formulations a problem flies in, for its users
@@ -115,6 +117,28 @@ class trajectory_problem {
   [[nodiscard]] dynamics::orbital_elements injected_orbit(const plan& p, const Flight& f) const {
     const auto o = orbit_vectors::of(f.final_inertial, p.greenwich_sidereal_angle, env_.planet);
     return dynamics::elements_of({o.position, o.velocity, f.final_inertial.mass}, env_.planet);
+  }
+
+  /// Why x cannot be evaluated, in words ("ground impact at t = 3.1 s; thrust/weight at lift-off 0.43"), or "" if
+  /// it can. For the message of an optimisation that ends `evaluation failed`.
+  [[nodiscard]] std::string diagnose(const variables& x) const {
+    std::ostringstream why;
+    const auto p = plan_at(x);
+    if (!p) return "the flight up to the start of the optimised part does not reach its end";
+    const auto flight = fly(*p);
+    if (flight.ok() && flight.final_inertial.position.allFinite()) return "";
+    why << simulate::to_string(flight.status) << " at t = " << flight.final_time << " s";
+    if (!p->start) {  // from the pad: the lift-off thrust-to-weight ratio, the usual culprit
+      double thrust = -1.0;
+      boost::hana::for_each(p->vehicle.elements, [&](const auto& el) {
+        el.for_each_phase([&](const auto& ph) {
+          if (thrust < 0.0) thrust = ph.propulsion.thrust(env_.atmosphere.template at<double>(env_.site.altitude).pressure);
+        });
+      });
+      const double weight = p->vehicle.liftoff_mass() * env_.planet.gravity(env_.planet.radius() + env_.site.altitude);
+      why << "; thrust/weight at lift-off " << thrust / weight;
+    }
+    return why.str();
   }
 
   /// The inequalities' scales (0.1 % of each limit).

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 
 #include "lvtraj/dynamics/orbital_elements.hpp"
 #include "lvtraj/optimize/gradient_projection.hpp"
@@ -55,6 +56,7 @@ struct solution {
   double f = 0.0;                    ///< the objective there
   std::array<double, Problem::num_constraints> residuals{};  ///< target residuals there
   dynamics::orbital_elements injected{};  ///< the injected orbit (RAAN in the true-equator frame)
+  std::string failure;  ///< why the start point could not be evaluated (status evaluation_failed), else ""
   [[nodiscard]] bool converged() const noexcept { return summary.converged(); }
 };
 
@@ -67,6 +69,7 @@ template <class Problem>
   s.x = s.summary.x;
   s.f = s.summary.f;
   for (int k = 0; k < Problem::num_constraints; ++k) s.residuals[static_cast<std::size_t>(k)] = s.summary.c[k];
+  if (s.summary.status == solution<Problem>::solver::status::evaluation_failed) s.failure = problem.diagnose(x0);
   if (const auto p = problem.plan_at(s.x)) {
     const auto flight = problem.fly(*p);
     if (flight.ok()) s.injected = problem.injected_orbit(*p, flight);
