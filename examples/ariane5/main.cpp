@@ -17,10 +17,10 @@ using namespace lvtraj;
 namespace a5 = vehicles::ariane5;
 using units::deg;
 
-const char* usage =
-    "usage: ariane5 [--out DIR] [--json PATH] [--no-plots] [--set key=value ...]\n"
-    "  keys: {core,boosters,upper}.{propellant_kg,dry_mass_kg,isp_vacuum_s,isp_sea_level_s,burn_time_s,cd_s_m2},\n"
-    "        target_altitude_km, vertical_rise_s\n";
+const char* description = "Ariane 5 maximum payload to a circular orbit from Kourou (the paper's Table 4, Fig. 8)";
+const char* keys =
+    "--set keys: {core,boosters,upper}.{propellant_kg,dry_mass_kg,isp_vacuum_s,isp_sea_level_s,burn_time_s,cd_s_m2},\n"
+    "            target_altitude_km, vertical_rise_s\n";
 
 struct inputs {
   vehicle::table_row core = a5::core, boosters = a5::boosters, upper = a5::upper;
@@ -40,13 +40,22 @@ mission::direct_bounds wide_bounds() {
 }
 
 template <class F>
-example::optimum<problem<F>> solve(const inputs& in, mission::pitch_knot knot) {
-  const problem<F> p(a5::make(5000.0, in.core, in.boosters, in.upper), a5::environment(), {in.target_km * 1000.0},
-                     in.vertical_rise, {}, wide_bounds(), knot);
+problem<F> make_problem(const inputs& in, mission::pitch_knot knot) {
+  return problem<F>(a5::make(5000.0, in.core, in.boosters, in.upper), a5::environment(), {in.target_km * 1000.0},
+                    in.vertical_rise, {}, wide_bounds(), knot);
+}
+
+template <class F>
+typename problem<F>::variables start(mission::pitch_knot knot) {
   typename problem<F>::variables x0;  // a start that reaches space under each knot
   if (knot == mission::pitch_knot::first_burnout) x0 << 5000.0, 60.0 * deg, 30.0 * deg, 0.0 * deg;
   else x0 << 15000.0, 100.0 * deg, 20.0 * deg, -20.0 * deg;
-  return example::optimise_and_sample(p, x0);
+  return x0;
+}
+
+template <class F>
+example::optimum<problem<F>> solve(const inputs& in, mission::pitch_knot knot) {
+  return example::optimise_and_sample(make_problem<F>(in, knot), start<F>(knot));
 }
 
 const char* knot_name(mission::pitch_knot k) {
@@ -56,20 +65,39 @@ const char* knot_name(mission::pitch_knot k) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  auto args = example::cli::parse(argc, argv, usage);
+  auto args = example::cli::parse(argc, argv, "ariane5", description, keys);
+  using range = example::range;
   inputs in;
-  for (auto [name, row] : {std::pair{"core", &in.core}, std::pair{"boosters", &in.boosters}, std::pair{"upper", &in.upper}}) {
+  const auto stages = {std::pair{"core", &in.core}, std::pair{"boosters", &in.boosters}, std::pair{"upper", &in.upper}};
+  for (auto [name, row] : stages) {
     const std::string s = std::string(name) + ".";
-    args.apply(s + "propellant_kg", row->propellant_mass);
-    args.apply(s + "dry_mass_kg", row->dry_mass);
-    args.apply(s + "isp_vacuum_s", row->isp_vacuum);
-    args.apply(s + "isp_sea_level_s", row->isp_sea_level);
-    args.apply(s + "burn_time_s", row->burn_time);
-    args.apply(s + "cd_s_m2", row->cd_s);
+    args.number(s + "propellant_kg", row->propellant_mass, range::positive());
+    args.number(s + "dry_mass_kg", row->dry_mass, range::positive());
+    args.number(s + "isp_vacuum_s", row->isp_vacuum, range::positive());
+    args.number(s + "isp_sea_level_s", row->isp_sea_level, range::non_negative());
+    args.number(s + "burn_time_s", row->burn_time, range::positive());
+    args.number(s + "cd_s_m2", row->cd_s, range::non_negative());
   }
-  args.apply("target_altitude_km", in.target_km);
-  args.apply("vertical_rise_s", in.vertical_rise);
+  args.number("target_altitude_km", in.target_km, range::positive());
+  args.number("vertical_rise_s", in.vertical_rise, range::non_negative());
   args.check_all_used();
+  for (auto [name, row] : stages) {
+    const std::string s = std::string(name) + ".";
+    args.require(row->isp_sea_level <= row->isp_vacuum, s + "isp_sea_level_s", row->isp_sea_level,
+                 "<= " + s + "isp_vacuum_s = " + example::full_precision(row->isp_vacuum));
+  }
+  // The pitch program's first knot is at booster separation or at the core burnout: the vertical rise ends before.
+  const double first_burnout = std::min(in.core.burn_time, in.boosters.burn_time);
+  args.require(in.vertical_rise < first_burnout, "vertical_rise_s", in.vertical_rise,
+               "< the first burnout, min(core.burn_time_s, boosters.burn_time_s) = " + example::full_precision(first_burnout));
+  args.validate_model([&] {
+    using F = dynamics::inertial_orbit_plane;
+    for (const auto knot : {mission::pitch_knot::first_element_end, mission::pitch_knot::first_burnout}) {
+      const auto p = make_problem<F>(in, knot);
+      (void)p.pitch_at(p.vehicle_at(start<F>(knot)), start<F>(knot));
+    }
+  });
+  example::outputs out(args, "ariane5.json");
 
   std::printf("Ariane 5 (paper Table 4) to a %.0f km circular orbit from Kourou, due east; direct method, no coast\n", in.target_km);
   std::printf("Reading: 1st stage = cryogenic core (%.0f t, Isp %.0f/%.0f s, %.3f s); 2nd stage = the two solid boosters\n"
@@ -78,6 +106,7 @@ int main(int argc, char** argv) try {
               in.core.propellant_mass / 1000, in.core.isp_sea_level, in.core.isp_vacuum, in.core.burn_time,
               in.boosters.propellant_mass / 1000, in.boosters.isp_sea_level, in.boosters.isp_vacuum, in.boosters.burn_time,
               in.upper.propellant_mass / 1000, in.upper.isp_vacuum, in.upper.burn_time);
+  args.echo();
 
   nlohmann::json js;
   js["inputs"] = {{"target_altitude_km", in.target_km}, {"vertical_rise_s", in.vertical_rise},
@@ -91,6 +120,17 @@ int main(int argc, char** argv) try {
     const std::string tag = knot == mission::pitch_knot::first_burnout ? "booster_separation_knot" : "core_burnout_knot";
     const auto s1 = solve<dynamics::inertial_orbit_plane>(in, knot);
     const auto s2 = solve<dynamics::planet_fixed>(in, knot);
+    auto failed = [&](const char* formulation, const auto& s) {
+      if (!s.usable())
+        std::printf("%-46s | no payload: %s\n", (std::string(formulation) + ", " + knot_name(knot)).c_str(), s.failure.c_str());
+      return !s.usable();
+    };
+    const bool failed1 = failed("1st formulation", s1), failed2 = failed("2nd formulation", s2);
+    if (failed1 || failed2) {
+      std::printf("\nNo output written (the previous files in %s are untouched): an optimisation gave no trajectory.\n",
+                  args.out_dir.c_str());
+      return 2;
+    }
     auto row = [&](const char* formulation, const auto& s) {
       const auto top = std::max_element(s.flight.samples.begin(), s.flight.samples.end(),
                                         [](const auto& a, const auto& b) { return a.altitude < b.altitude; });
@@ -111,9 +151,8 @@ int main(int argc, char** argv) try {
     };
     js["results"]["first_formulation"][tag] = row("1st formulation", s1);
     js["results"]["second_formulation"][tag] = row("2nd formulation", s2);
-    const auto csv1 = args.out_dir / ("ariane5_first_formulation_" + tag + ".csv");
-    example::write_csv(csv1, s1.flight.samples);
-    example::write_csv(args.out_dir / ("ariane5_second_formulation_" + tag + ".csv"), s2.flight.samples);
+    const auto csv1 = out.csv("ariane5_first_formulation_" + tag + ".csv", s1.flight.samples);
+    out.csv("ariane5_second_formulation_" + tag + ".csv", s2.flight.samples);
     curves.push_back({csv1, knot == mission::pitch_knot::first_burnout ? "t_{b1} = booster separation" : "t_{b1} = core burnout",
                       false});
     if (knot == mission::pitch_knot::first_burnout) {
@@ -127,7 +166,7 @@ int main(int argc, char** argv) try {
       const double glow = veh.liftoff_mass(), g0 = earth::standard_gravity;
       const double p0 = propulsion::sea_level_pressure;
       const double tw0 = (core.engine.thrust(p0) + boost.engine.thrust(p0)) / (glow * g0);
-      const auto& sep = s1.flight.events()[1];
+      const auto& sep = s1.flight.events()[1];  // exists: the flight is usable (flown to its end)
       const double r = sep.inertial.position.norm(), g = earth::wgs84::mu / (r * r);
       const double p_sep = atmosphere::us76{}.at(r - earth::wgs84::equatorial_radius).pressure;
       const double tw_before = (core.engine.thrust(p_sep) + boost.engine.thrust(p_sep)) / (sep.mass_before * g);
@@ -150,18 +189,19 @@ int main(int argc, char** argv) try {
               "652 s core burn) the loft overshoots the 200 km target and comes back, as in the paper's Fig. 8; with the knot\n"
               "at booster separation the loft stays below 200 km and the payload is higher.\n");
 
-  const auto json_path = args.json_path.value_or(args.out_dir / "ariane5.json");
-  example::write_json(json_path, js);
-  std::printf("wrote %s and the trajectory CSV files in %s\n", json_path.c_str(), args.out_dir.c_str());
+  out.json(js);
   if (args.plots) {
-    example::plot_profile(args.out_dir / "ariane5_altitude.png", "Ariane 5: altitude (Fig. 8a)", 2, "altitude [km]", curves,
-                          example::figure_style::compare);
-    example::plot_profile(args.out_dir / "ariane5_velocity.png", "Ariane 5: velocity relative to the Earth (Fig. 8b)", 3,
-                          "relative speed [m/s]", curves, example::figure_style::compare);
-    example::plot_profile(args.out_dir / "ariane5_dynamic_pressure.png", "Ariane 5: dynamic pressure", 7,
-                          "dynamic pressure [kPa]", curves, example::figure_style::compare);
-    std::printf("wrote ariane5_altitude.png, ariane5_velocity.png, ariane5_dynamic_pressure.png in %s\n", args.out_dir.c_str());
+    using example::figure_style;
+    out.plot("ariane5_altitude.png", "Ariane 5: altitude (Fig. 8a)", 2, "altitude [km]", curves, figure_style::compare);
+    out.plot("ariane5_velocity.png", "Ariane 5: velocity relative to the Earth (Fig. 8b)", 3, "relative speed [m/s]", curves,
+             figure_style::compare);
+    out.plot("ariane5_dynamic_pressure.png", "Ariane 5: dynamic pressure", 7, "dynamic pressure [kPa]", curves,
+             figure_style::compare);
   }
+  out.commit();
+  std::printf("wrote %s and the trajectory CSV files in %s\n", out.json_path().c_str(), args.out_dir.c_str());
+  if (args.plots)
+    std::printf("wrote ariane5_altitude.png, ariane5_velocity.png, ariane5_dynamic_pressure.png in %s\n", args.out_dir.c_str());
   return all_converged ? 0 : 2;
 } catch (const std::exception& e) {
   std::cerr << "ariane5: " << e.what() << '\n';

@@ -1,84 +1,247 @@
 #pragma once
-// Shared by the examples (not part of the header-only library): command-line overrides, CSV and JSON output,
-// and gnuplot figures. JSON is written with nlohmann-json (Debian nlohmann-json3-dev); figures with gnuplot
-// (Debian gnuplot-nox, pngcairo terminal), fed from the CSV files.
+// Shared by the examples (not part of the header-only library): the command line (CLI11, Debian libcli11-dev) and
+// its `--set key=value` overrides, each checked before any work; CSV, JSON and PNG outputs written all-or-nothing
+// (lvtraj::io::staged_outputs); figures drawn by gnuplot (Debian gnuplot-nox, pngcairo terminal) run without a
+// shell, its script on standard input and every path an argument (ARG1..ARG9), never part of a command line.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <lvtraj/core/error.hpp>
+#include <lvtraj/io/output_files.hpp>
 #include <lvtraj/io/trajectory_csv.hpp>
 #include <lvtraj/mission/max_payload.hpp>
 #include <lvtraj/simulate/result.hpp>
 #include <lvtraj/vehicle/elements.hpp>
 
+extern char** environ;
+
 namespace example {
 
-/// Command line: `--out DIR`, `--json PATH`, `--no-plots`, `--quiet` and any number of `--set key=value` overrides.
-struct cli {
+/// A bad command line: what() names the option or key, the value as typed and what was expected.
+struct usage_error : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// A double in the shortest form that reads back to the same value ("1e-10", not "0.000000").
+inline std::string full_precision(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return {buf, r.ptr};
+}
+
+/// The values an override may take: an interval, open or closed at each end.
+struct range {
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false, hi_open = false;
+  static range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static range open(double lo, double hi) { return {lo, hi, true, true}; }
+  static range closed(double lo, double hi) { return {lo, hi, false, false}; }
+  [[nodiscard]] bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  [[nodiscard]] std::string str() const {
+    if (std::isinf(hi)) return (lo_open ? "> " : ">= ") + full_precision(lo);
+    if (std::isinf(lo)) return (hi_open ? "< " : "<= ") + full_precision(hi);
+    return std::string("in ") + (lo_open ? "(" : "[") + full_precision(lo) + ", " + full_precision(hi) + (hi_open ? ")" : "]");
+  }
+};
+
+/// Command line: `--out DIR`, `--json PATH`, `--no-plots`, `--help` and any number of `--set key=value` overrides.
+/// Each example applies every key it knows with number() or integer() (which check the value's syntax and range
+/// and name the key on error), adds cross-checks with require(), then calls check_all_used(): all before any work.
+class cli {
+ public:
   std::filesystem::path out_dir = "out";
   std::optional<std::filesystem::path> json_path;
   bool plots = true;
-  std::map<std::string, double> overrides;
-  std::map<std::string, bool> used;
 
-  static cli parse(int argc, char** argv, const std::string& usage) {
+  /// Parses the command line; `--help` prints the options and `keys` (the override keys) and exits 0.
+  /// \throws usage_error for an unknown option, a missing value, a repeated option, a `--set` without `=` or a
+  ///        key given twice
+  static cli parse(int argc, char** argv, const std::string& name, const std::string& description, const std::string& keys) {
     cli c;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto next = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--out") c.out_dir = next();
-      else if (a == "--json") c.json_path = next();
-      else if (a == "--no-plots") c.plots = false;
-      else if (a == "--set") {
-        const std::string kv = next();
-        const auto eq = kv.find('=');
-        if (eq == std::string::npos) throw std::invalid_argument("--set expects key=value, got " + kv);
-        std::size_t pos = 0;
-        const double v = std::stod(kv.substr(eq + 1), &pos);
-        c.overrides[kv.substr(0, eq)] = v;
-      } else if (a == "--help" || a == "-h") {
-        std::cout << usage;
-        std::exit(0);
-      } else {
-        throw std::invalid_argument("unknown argument " + a + "\n" + usage);
-      }
+    CLI::App app{description, name};
+    app.footer(keys);
+    std::string out = c.out_dir.string(), json;
+    std::vector<std::string> sets;
+    app.add_option("--out", out, "output directory (created if missing)");
+    app.add_option("--json", json, "JSON summary path (default DIR/" + name + ".json)");
+    bool no_plots = false;
+    app.add_flag("--no-plots", no_plots, "do not draw the PNG figures (no gnuplot needed)")->disable_flag_override();
+    app.add_option("--set", sets, "override an input, key=value (repeatable; keys below)")->allow_extra_args(false);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+      std::cout << app.help();
+      std::exit(0);
+    } catch (const CLI::ParseError& e) {
+      throw usage_error(std::string(e.what()) + " (--help lists the options)");
     }
-    std::filesystem::create_directories(c.out_dir);
+    if (out.empty()) throw usage_error("--out: expected a directory, got an empty value");
+    c.out_dir = out;
+    if (app.count("--json")) {
+      if (json.empty()) throw usage_error("--json: expected a file path, got an empty value");
+      c.json_path = json;
+    }
+    c.plots = !no_plots;
+    for (const auto& kv : sets) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) throw usage_error("--set " + kv + ": expected key=value");
+      const std::string key = kv.substr(0, eq);
+      if (!c.overrides_.emplace(key, kv.substr(eq + 1)).second)
+        throw usage_error("--set " + key + " is given twice (" + key + "=" + c.overrides_.at(key) + " and " + kv + ")");
+    }
     return c;
   }
-  /// Applies an override `key` to `target` if given.
-  void apply(const std::string& key, double& target) {
-    if (auto it = overrides.find(key); it != overrides.end()) {
-      target = it->second;
-      used[key] = true;
+
+  /// Applies the override `key`, if given, to the real-valued `target`: the whole value must be a decimal number
+  /// in `allowed` (no trailing characters, no hexadecimal, finite, not subnormal).
+  /// \throws usage_error naming the key, the value as typed and what was expected
+  void number(const std::string& key, double& target, const range& allowed) {
+    const auto it = take(key);
+    if (!it) return;
+    const std::string& text = **it;
+    const std::string expected = "a number " + allowed.str();
+    double v = 0.0;
+    const char* first = text.data() + (text.size() > 1 && text[0] == '+' && text[1] != '-' ? 1 : 0);
+    const auto [end, ec] = std::from_chars(first, text.data() + text.size(), v);
+    if (text.empty()) fail(key, text, expected + ", got an empty value");
+    if (ec == std::errc::result_out_of_range) fail(key, text, expected + " (this one is beyond the range of a double)");
+    if (ec != std::errc{} || end != text.data() + text.size()) fail(key, text, expected);
+    if (!std::isfinite(v)) fail(key, text, "a finite number " + allowed.str());
+    if (v != 0.0 && std::abs(v) < std::numeric_limits<double>::min())
+      fail(key, text, expected + " (this one is subnormal: below " + full_precision(std::numeric_limits<double>::min()) + ")");
+    if (!allowed.contains(v)) fail(key, text, expected);
+    target = v;
+    understood_[key] = full_precision(v);
+  }
+
+  /// Applies the override `key`, if given, to the integer `target`: the whole value must be a decimal integer
+  /// (no decimal point, no exponent) in [lo, hi].
+  /// \throws usage_error naming the key, the value as typed and what was expected
+  template <class Int>
+  void integer(const std::string& key, Int& target, Int lo, Int hi) {
+    const auto it = take(key);
+    if (!it) return;
+    const std::string& text = **it;
+    const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    Int v{};
+    const char* first = text.data() + (text.size() > 1 && text[0] == '+' && text[1] != '-' ? 1 : 0);
+    const auto [end, ec] = std::from_chars(first, text.data() + text.size(), v);
+    if (text.empty()) fail(key, text, expected + ", got an empty value");
+    if (ec != std::errc{} || end != text.data() + text.size() || v < lo || v > hi) fail(key, text, expected);
+    target = v;
+    understood_[key] = std::to_string(v);
+  }
+
+  /// A check across keys, after every override is applied: `key` (whose current value is `value`) must satisfy
+  /// `ok`, described by `expectation` (which names the other keys involved and their values).
+  /// \throws usage_error naming the key as typed (or as a default) and the expectation
+  void require(bool ok, const std::string& key, double value, const std::string& expectation) const {
+    if (ok) return;
+    if (const auto it = overrides_.find(key); it != overrides_.end()) fail(key, it->second, expectation);
+    throw usage_error(key + " = " + full_precision(value) + " (the default) must be " + expectation);
+  }
+
+  /// Every override must have been applied: a typo is an error, not a silent no-op.
+  /// \throws usage_error naming the unknown key
+  void check_all_used() const {
+    for (const auto& [k, v] : overrides_)
+      if (!understood_.count(k)) throw usage_error("--set " + k + "=" + v + ": unknown key (--help lists the keys)");
+  }
+
+  /// The overrides as typed, "--set a=1 --set b=2" (empty without any).
+  [[nodiscard]] std::string given() const {
+    std::string s;
+    for (const auto& [k, v] : overrides_) s += (s.empty() ? "--set " : " --set ") + k + "=" + v;
+    return s;
+  }
+
+  /// Prints the overrides as understood, at full precision ("rtol = 1.5e-10"), if any.
+  void echo() const {
+    if (understood_.empty()) return;
+    std::string s;
+    for (const auto& [k, v] : understood_) s += (s.empty() ? "" : ", ") + k + " = " + v;
+    std::printf("Inputs changed on the command line: %s\n", s.c_str());
+  }
+
+  /// Runs `build` (which constructs and validates everything the example will fly) before any work; an
+  /// lvtraj::invalid_input it throws becomes a usage_error that names the overrides the user gave.
+  template <class Build>
+  void validate_model(Build&& build) const {
+    try {
+      std::forward<Build>(build)();
+    } catch (const lvtraj::invalid_input& e) {
+      if (overrides_.empty()) throw;
+      throw usage_error(given() + " make an invalid model: " + e.what());
     }
   }
-  /// Every override must have been used: a typo is an error, not a silent no-op.
-  void check_all_used() const {
-    for (const auto& [k, v] : overrides)
-      if (!used.count(k)) throw std::invalid_argument("unknown override --set " + k + "=" + std::to_string(v));
+
+ private:
+  std::map<std::string, std::string> overrides_;
+  std::map<std::string, std::string> understood_;  ///< key -> the value applied, at full precision
+
+  std::optional<const std::string*> take(const std::string& key) {
+    const auto it = overrides_.find(key);
+    if (it == overrides_.end()) return std::nullopt;
+    return &it->second;
+  }
+  [[noreturn]] static void fail(const std::string& key, const std::string& text, const std::string& expected) {
+    throw usage_error("--set " + key + "=" + text + ": expected " + expected);
   }
 };
+
+/// Why a flight did not reach its end ("ground impact at t = 3.1 s, altitude -0.0021 km"); empty if it did.
+template <class Flight>
+std::string flight_failure(const Flight& f, double planet_radius) {
+  if (f.ok()) return {};
+  std::ostringstream os;
+  os.precision(6);
+  os << lvtraj::simulate::to_string(f.status) << " at t = " << f.final_time << " s, altitude "
+     << (f.final_inertial.position.norm() - planet_radius) / 1000.0 << " km";
+  return os.str();
+}
+
+/// The optimiser ended with status evaluation_failed: it has no trajectory, its x is not a result.
+template <class Summary>
+bool evaluation_failed(const Summary& s) {
+  return s.status == decltype(s.status)::evaluation_failed;
+}
 
 /// A direct-method optimum and its trajectory flown again with 1 Hz samples (for CSV and figures).
 template <class Problem>
 struct optimum {
   lvtraj::mission::payload_result<Problem> opt;
   decltype(std::declval<const Problem&>().fly(std::declval<typename Problem::variables>())) flight;
+  std::string failure;  ///< empty, or why the optimisation gave no trajectory (status and cause)
+  /// The optimisation ended on a trajectory that flies to the end (its payload means something).
+  [[nodiscard]] bool usable() const noexcept { return failure.empty(); }
 };
 
 template <class Problem>
@@ -87,19 +250,15 @@ optimum<Problem> optimise_and_sample(const Problem& p, const typename Problem::v
   lvtraj::simulate::options dense = p.flight_options();
   dense.sample_interval = 1.0;
   auto flight = p.fly(opt.x, dense);
-  return {std::move(opt), std::move(flight)};
-}
-
-inline void write_csv(const std::filesystem::path& p, std::span<const lvtraj::simulate::sample> samples) {
-  std::ofstream f(p);
-  if (!f) throw std::runtime_error("cannot write " + p.string());
-  lvtraj::io::write_trajectory_csv(f, samples);
-}
-
-inline void write_json(const std::filesystem::path& p, const nlohmann::json& j) {
-  std::ofstream f(p);
-  if (!f) throw std::runtime_error("cannot write " + p.string());
-  f << j.dump(2) << '\n';
+  std::string failure;
+  const auto cause = flight_failure(flight, p.environment().planet.radius());
+  if (evaluation_failed(opt.summary))
+    failure = std::string(to_string(opt.summary.status)) +
+              (cause.empty() ? " (the last point flies to its end: a neighbouring difference point did not)"
+                             : ": the flight ends in " + cause);
+  else if (!cause.empty())
+    failure = std::string(to_string(opt.summary.status)) + ", but the flight at the last point ends in " + cause;
+  return {std::move(opt), std::move(flight), std::move(failure)};
 }
 
 /// The event table as JSON: time, kind, mass, altitude, inertial position and velocity.
@@ -133,47 +292,148 @@ enum class figure_style {
   compare,  ///< one colour per series, powered solid and coast dashed (Fig. 9)
 };
 
-/// A time profile figure of one CSV column (1-based, of io::trajectory_csv_header).
-inline bool plot_profile(const std::filesystem::path& png, const std::string& title, int column, const std::string& ylabel,
-                         const std::vector<series>& curves, figure_style style = figure_style::paper) {
-  const std::filesystem::path script = png.string() + ".gp";
-  std::ofstream g(script);
+/// The executable `name` found in the directories of $PATH, or nullopt.
+inline std::optional<std::filesystem::path> find_program(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const auto candidate = std::filesystem::path(dir.empty() ? "." : dir) / name;
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return std::nullopt;
+}
+
+/// Runs `program` with `args` (no shell: each argument reaches it as is), `input` on its standard input.
+/// \returns an empty string on exit status 0, else what went wrong ("exit status 1", "killed by signal 9", ...)
+inline std::string run_with_input(const std::filesystem::path& program, const std::vector<std::string>& args,
+                                  const std::string& input) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return std::string("pipe: ") + std::strerror(errno);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);  // dup2 clears close-on-exec on stdin
+  std::vector<char*> argv{const_cast<char*>(program.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawn = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[0]);
+  if (spawn != 0) {
+    ::close(fds[1]);
+    return std::string("cannot run it: ") + std::strerror(spawn);
+  }
+  // A child that exits early must give EPIPE here, not kill this process with SIGPIPE.
+  struct sigaction ignore {}, previous {};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ignore, &previous);
+  std::string write_error;
+  for (std::size_t done = 0; done < input.size();) {
+    const ssize_t n = ::write(fds[1], input.data() + done, input.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      write_error = std::string("writing its script: ") + std::strerror(errno);
+      break;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  ::close(fds[1]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  ::sigaction(SIGPIPE, &previous, nullptr);
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0) return "exit status " + std::to_string(WEXITSTATUS(status));
+  return write_error;
+}
+
+/// The gnuplot script of a time profile figure of one CSV column (1-based, of io::trajectory_csv_header). The
+/// paths are not in it: the PNG is ARG1 and curve k's CSV is ARG(k+2) (gnuplot -c), so no path is ever parsed
+/// as gnuplot syntax.
+inline std::string profile_script(const std::string& title, int column, const std::string& ylabel,
+                                  const std::vector<series>& curves, figure_style style) {
+  std::ostringstream g;
   g << "set terminal pngcairo size 1000,620 enhanced font 'Sans,12'\n"
-    << "set output '" << png.string() << "'\n"
+    << "set output ARG1\n"
     << "set datafile separator ','\nset key bottom right box opaque\nset grid\n"
     << "set title '" << title << "'\nset xlabel 'time [s]'\nset ylabel '" << ylabel << "'\n"
     << "plot ";
   const char* colours[] = {"#c0392b", "#2471a3", "#1e8449", "#7d3c98"};
   const int powered = 16;  // the 'powered' column
-  auto curve = [&](const series& s, const char* colour, const char* extra, const std::string& name, int want) {
-    g << "'" << s.csv.string() << "' every ::1 using 1:($" << powered << "==" << want << "?$" << column
-      << ":NaN) with lines " << extra << " lc rgb '" << colour << "' title '" << name << "'";
+  std::size_t k = 0;
+  auto curve = [&](const char* colour, const char* extra, const std::string& name, int want) {
+    g << "ARG" << k + 2 << " every ::1 using 1:($" << powered << "==" << want << "?$" << column << ":NaN) with lines "
+      << extra << " lc rgb '" << colour << "' title '" << name << "'";
   };
-  for (std::size_t k = 0; k < curves.size(); ++k) {
+  for (; k < curves.size(); ++k) {
     if (k) g << ", ";
     if (style == figure_style::paper && k == 0) {
-      curve(curves[k], "#c0392b", "lw 2.5", curves[k].label + ": powered", 1);
+      curve("#c0392b", "lw 2.5", curves[k].label + ": powered", 1);
       g << ", ";
-      curve(curves[k], "#2471a3", "lw 2.5", curves[k].label + ": coast", 0);
+      curve("#2471a3", "lw 2.5", curves[k].label + ": coast", 0);
     } else if (style == figure_style::paper) {
-      curve(curves[k], "#000000", "lw 1 dt 3", curves[k].label + " (overlay)", 1);
+      curve("#000000", "lw 1 dt 3", curves[k].label + " (overlay)", 1);
       g << ", ";
-      curve(curves[k], "#000000", "lw 1 dt 3", "", 0);
+      curve("#000000", "lw 1 dt 3", "", 0);
     } else if (curves[k].has_coast) {
-      curve(curves[k], colours[k % 4], "lw 2.5", curves[k].label + ": powered", 1);
+      curve(colours[k % 4], "lw 2.5", curves[k].label + ": powered", 1);
       g << ", ";
-      curve(curves[k], colours[k % 4], "lw 2.5 dt 2", curves[k].label + ": coast", 0);
+      curve(colours[k % 4], "lw 2.5 dt 2", curves[k].label + ": coast", 0);
     } else {
-      curve(curves[k], colours[k % 4], "lw 2.5", curves[k].label, 1);
+      curve(colours[k % 4], "lw 2.5", curves[k].label, 1);
     }
   }
   g << "\n";
-  g.close();
-  const std::string cmd = "gnuplot '" + script.string() + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) std::cerr << "warning: gnuplot failed for " << png << " (is gnuplot-nox installed?)\n";
-  return rc == 0;
+  return g.str();
 }
+
+/// An example's output files, all checked before any work and written all-or-nothing: CSV and JSON go to
+/// temporary names as they are produced, the figures are drawn from those, and commit() puts every file in place.
+/// A run that throws before commit() leaves the previous outputs untouched.
+class outputs {
+ public:
+  /// Checks that the output directory can be created and written, that the JSON path can be written and (with
+  /// plots) that gnuplot is installed.
+  /// \param args the command line
+  /// \param json_name the JSON file's name in the output directory unless `--json` gives a path
+  /// \throws lvtraj::io::output_error or usage_error naming the path or the program
+  outputs(const cli& args, const std::string& json_name)
+      : dir_(args.out_dir), json_(args.json_path.value_or(args.out_dir / json_name)) {
+    lvtraj::io::require_writable_directory(dir_);
+    lvtraj::io::require_writable_file(json_);
+    if (args.plots) {
+      gnuplot_ = find_program("gnuplot");
+      if (!gnuplot_) throw usage_error("gnuplot is not in PATH (Debian: gnuplot-nox); --no-plots skips the figures");
+    }
+  }
+
+  /// Writes `name` in the output directory. \returns where it is until commit() (for plotting)
+  std::filesystem::path csv(const std::string& name, std::span<const lvtraj::simulate::sample> samples) {
+    return staged_.write(dir_ / name, [&](std::ostream& os) { lvtraj::io::write_trajectory_csv(os, samples); });
+  }
+  void json(const nlohmann::json& j) {
+    staged_.write(json_, [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  }
+  /// Draws `name` (a PNG in the output directory) with gnuplot.
+  /// \throws std::runtime_error naming gnuplot and the file if gnuplot fails
+  void plot(const std::string& name, const std::string& title, int column, const std::string& ylabel,
+            const std::vector<series>& curves, figure_style style = figure_style::paper) {
+    if (curves.size() > 8) throw std::invalid_argument("plot " + name + ": gnuplot -c passes at most 9 arguments");
+    std::vector<std::string> args{"-c", "/dev/stdin", staged_.stage(dir_ / name).string()};
+    for (const auto& c : curves) args.push_back(c.csv.string());
+    const std::string error = run_with_input(gnuplot_.value(), args, profile_script(title, column, ylabel, curves, style));
+    if (!error.empty()) throw std::runtime_error("gnuplot failed (" + error + ") drawing " + (dir_ / name).string());
+  }
+  /// Puts every file in place.
+  void commit() { staged_.commit(); }
+  [[nodiscard]] const std::filesystem::path& json_path() const noexcept { return json_; }
+
+ private:
+  std::filesystem::path dir_, json_;
+  std::optional<std::filesystem::path> gnuplot_;
+  lvtraj::io::staged_outputs staged_;
+};
 
 /// Prints "value (paper, difference)" cells: value, the paper's value and value - paper, fixed width.
 inline std::string cmp(double ours, double paper, int prec = 1) {

@@ -16,10 +16,10 @@ using namespace lvtraj;
 namespace vls1 = vehicles::vls1;
 using units::deg;
 
-const char* usage =
-    "usage: vls1 [--out DIR] [--json PATH] [--no-plots] [--set key=value ...]\n"
-    "  keys: stageN.dry_mass_kg, stageN.propellant_kg, stageN.isp_s, stageN.burn_time_s, stageN.cd_s_m2 (N = 1..4),\n"
-    "        stage1.exit_area_m2 (reading (b)), target_altitude_km, vertical_rise_s, rtol\n";
+const char* description = "VLS-1 maximum payload to a circular orbit (the paper's Tables 1-3, Figs. 5-7)";
+const char* keys =
+    "--set keys: stageN.dry_mass_kg, stageN.propellant_kg, stageN.isp_s, stageN.burn_time_s, stageN.cd_s_m2 (N = 1..4),\n"
+    "            stage1.exit_area_m2 (reading (b)), target_altitude_km, vertical_rise_s, rtol\n";
 
 struct inputs {
   std::array<vehicle::table_row, 4> rows{vls1::stage1, vls1::stage2, vls1::stage3, vls1::stage4};
@@ -56,11 +56,15 @@ template <class F>
 using solved = example::optimum<problem<F>>;
 
 template <class F>
-solved<F> solve(const inputs& in, vls1::reading r, const mission::direct_bounds& bounds = {}) {
+problem<F> make_problem(const inputs& in, vls1::reading r, const mission::direct_bounds& bounds = {}) {
   simulate::options fo;
   fo.relative_tolerance = fo.absolute_tolerance = in.rtol;
-  const problem<F> p(make_vehicle(in, r), vls1::environment(), {in.target_km * 1000.0}, in.vertical_rise, fo, bounds);
-  return example::optimise_and_sample(p, paper_start<F>());
+  return problem<F>(make_vehicle(in, r), vls1::environment(), {in.target_km * 1000.0}, in.vertical_rise, fo, bounds);
+}
+
+template <class F>
+solved<F> solve(const inputs& in, vls1::reading r, const mission::direct_bounds& bounds = {}) {
+  return example::optimise_and_sample(make_problem<F>(in, r, bounds), paper_start<F>());
 }
 
 template <class P>
@@ -125,6 +129,10 @@ void print_table2(const solved<dynamics::planet_fixed>& s, double R) {
 
 template <class F>
 void print_table3_row(const char* name, const solved<F>& s, const std::array<double, 5>& paper) {
+  if (!s.usable()) {
+    std::printf("%-34s | no payload: %s\n", name, s.failure.c_str());
+    return;
+  }
   const auto& r = s.opt;
   std::printf("%-34s | %s | %s | %s | %s | %s | %-10s %3d it %4d ev | %8.2e %8.2e %8.2e\n", name,
               example::cmp(r.payload, paper[0], 2).c_str(), example::cmp(r.coast, paper[1], 2).c_str(),
@@ -136,26 +144,39 @@ void print_table3_row(const char* name, const solved<F>& s, const std::array<dou
 }  // namespace
 
 int main(int argc, char** argv) try {
-  auto args = example::cli::parse(argc, argv, usage);
+  auto args = example::cli::parse(argc, argv, "vls1", description, keys);
+  using range = example::range;
   inputs in;
   for (int k = 0; k < 4; ++k) {
     const std::string s = "stage" + std::to_string(k + 1) + ".";
-    args.apply(s + "dry_mass_kg", in.rows[k].dry_mass);
-    args.apply(s + "propellant_kg", in.rows[k].propellant_mass);
-    args.apply(s + "isp_s", in.rows[k].isp_vacuum);
-    args.apply(s + "burn_time_s", in.rows[k].burn_time);
-    args.apply(s + "cd_s_m2", in.rows[k].cd_s);
+    args.number(s + "dry_mass_kg", in.rows[k].dry_mass, range::positive());
+    args.number(s + "propellant_kg", in.rows[k].propellant_mass, range::positive());
+    args.number(s + "isp_s", in.rows[k].isp_vacuum, range::positive());
+    args.number(s + "burn_time_s", in.rows[k].burn_time, range::positive());
+    args.number(s + "cd_s_m2", in.rows[k].cd_s, range::non_negative());
   }
-  args.apply("stage1.exit_area_m2", in.exit_area);
-  args.apply("target_altitude_km", in.target_km);
-  args.apply("vertical_rise_s", in.vertical_rise);
-  args.apply("rtol", in.rtol);
+  args.number("stage1.exit_area_m2", in.exit_area, range::non_negative());
+  args.number("target_altitude_km", in.target_km, range::positive());
+  args.number("vertical_rise_s", in.vertical_rise, range::non_negative());
+  args.number("rtol", in.rtol, range::open(0.0, 1.0));
   args.check_all_used();
+  // The pitch program's first knot is the 1st stage's burnout: the vertical rise must end before it.
+  args.require(in.vertical_rise < in.rows[0].burn_time, "vertical_rise_s", in.vertical_rise,
+               "< stage1.burn_time_s = " + example::full_precision(in.rows[0].burn_time) + " (the pitch program's first knot)");
+  args.validate_model([&] {
+    for (const auto reading : {vls1::reading::as_printed, vls1::reading::pressure_thrust}) {
+      using F = dynamics::inertial_orbit_plane;
+      const auto p = make_problem<F>(in, reading);
+      (void)p.pitch_at(p.vehicle_at(paper_start<F>()), paper_start<F>());
+    }
+  });
+  example::outputs out(args, "vls1.json");
 
   const double R = earth::wgs84::equatorial_radius;
   std::printf("VLS-1 (paper Table 5) to a %.0f km circular orbit from Alcantara; direct method, t_v = %.1f s, rtol %.0e\n",
               in.target_km, in.vertical_rise, in.rtol);
   std::printf("Reading (b) assumes a 1st-stage nozzle exit area of %.2f m^2 (4 boosters together).\n", in.exit_area);
+  args.echo();
 
   nlohmann::json js;
   js["inputs"] = {{"target_altitude_km", in.target_km}, {"vertical_rise_s", in.vertical_rise}, {"rtol", in.rtol},
@@ -174,6 +195,7 @@ int main(int argc, char** argv) try {
   std::vector<example::series> curves;
   std::optional<solved<dynamics::inertial_orbit_plane>> main1;
   std::optional<solved<dynamics::planet_fixed>> main2;
+  bool all_usable = true;
   for (const auto reading : {vls1::reading::as_printed, vls1::reading::pressure_thrust}) {
     const std::string tag = reading == vls1::reading::as_printed ? "a" : "b";
     auto s1 = solve<dynamics::inertial_orbit_plane>(in, reading);
@@ -181,14 +203,13 @@ int main(int argc, char** argv) try {
     print_table3_row(("1st formulation, reading (" + tag + ")").c_str(), s1, paper1);
     print_table3_row(("2nd formulation, reading (" + tag + ")").c_str(), s2, paper2);
     all_converged = all_converged && s1.opt.converged() && s2.opt.converged();
+    all_usable = all_usable && s1.usable() && s2.usable();
     js["results"]["first_formulation"]["reading_" + tag] = summary_json(s1.opt, reading);
     js["results"]["second_formulation"]["reading_" + tag] = summary_json(s2.opt, reading);
     js["results"]["first_formulation"]["reading_" + tag]["events"] = example::events_json(s1.flight.events(), R);
     js["results"]["second_formulation"]["reading_" + tag]["events"] = example::events_json(s2.flight.events(), R);
-    const auto csv1 = args.out_dir / ("vls1_first_formulation_reading_" + tag + ".csv");
-    const auto csv2 = args.out_dir / ("vls1_second_formulation_reading_" + tag + ".csv");
-    example::write_csv(csv1, s1.flight.samples);
-    example::write_csv(csv2, s2.flight.samples);
+    const auto csv1 = out.csv("vls1_first_formulation_reading_" + tag + ".csv", s1.flight.samples);
+    const auto csv2 = out.csv("vls1_second_formulation_reading_" + tag + ".csv", s2.flight.samples);
     if (reading == vls1::reading::pressure_thrust) {
       curves = {{csv1, "1st formulation"}, {csv2, "2nd formulation"}};
       main1 = std::move(s1);
@@ -202,6 +223,11 @@ int main(int argc, char** argv) try {
   print_table3_row("1st, reading (b), beta3 held -0.08", held, paper1);
   js["results"]["first_formulation"]["reading_b_beta3_held"] = summary_json(held.opt, vls1::reading::pressure_thrust);
   all_converged = all_converged && held.opt.converged();
+  if (!all_usable || !held.usable()) {
+    std::printf("\nNo output written (the previous files in %s are untouched): at least one optimisation gave no "
+                "trajectory (see the table).\n", args.out_dir.c_str());
+    return 2;
+  }
   const double payload_ratio = main2->opt.payload / main1->opt.payload - 1.0;
   std::printf("2nd vs 1st formulation payload, reading (b): %+.4f %%; payload sensitivity: %.3f kg per km of target "
               "altitude, %.3f kg per m/s of injection speed\n",
@@ -213,36 +239,33 @@ int main(int argc, char** argv) try {
   // Which reading matches the paper: fly the paper's own Table 3 parameters forward under each.
   std::printf("\nThe paper's Table 3 parameters flown forward (1st formulation): altitude at the events [km]\n");
   std::printf("%8s | %9s | %20s | %20s\n", "t [s]", "Table 1", "reading (a) (diff)", "reading (b) (diff)");
-  std::array<std::array<double, 6>, 2> fwd{};
-  std::array<double, 6> fwd_t{};
+  std::array<std::vector<double>, 2> fwd{};
+  std::vector<double> fwd_t;
   for (int rd = 0; rd < 2; ++rd) {
     const auto reading = rd == 0 ? vls1::reading::as_printed : vls1::reading::pressure_thrust;
-    simulate::options fo;
-    fo.relative_tolerance = fo.absolute_tolerance = in.rtol;
-    const problem<dynamics::inertial_orbit_plane> p(make_vehicle(in, reading), vls1::environment(), {in.target_km * 1000.0},
-                                                     in.vertical_rise, fo);
-    const auto f = p.fly(paper_start<dynamics::inertial_orbit_plane>());
-    for (std::size_t k = 0; k < 6; ++k) {
-      fwd[rd][k] = (f.events()[k].inertial.position.norm() - R) / 1000.0;
-      fwd_t[k] = f.events()[k].t;
+    const auto f = make_problem<dynamics::inertial_orbit_plane>(in, reading).fly(paper_start<dynamics::inertial_orbit_plane>());
+    const auto ev = f.events();  // only the events the flight reached
+    for (std::size_t k = 0; k < 6 && k < ev.size(); ++k) {
+      fwd[rd].push_back((ev[k].inertial.position.norm() - R) / 1000.0);
+      if (rd == 0) fwd_t.push_back(ev[k].t);
     }
+    if (!f.ok()) std::printf("(reading (%s): the flight ends in %s)\n", rd == 0 ? "a" : "b", example::flight_failure(f, R).c_str());
     js["paper_parameters_forward"]["reading_" + std::string(rd == 0 ? "a" : "b")] = fwd[rd];
   }
-  for (std::size_t k = 0; k < 6; ++k)
+  for (std::size_t k = 0; k < fwd[0].size() && k < fwd[1].size(); ++k)
     std::printf("%8.1f | %9.1f | %9.1f (%+8.1f) | %9.1f (%+8.1f)\n", fwd_t[k], t1_h[k], fwd[0][k],
                 fwd[0][k] - t1_h[k], fwd[1][k], fwd[1][k] - t1_h[k]);
 
-  const auto json_path = args.json_path.value_or(args.out_dir / "vls1.json");
-  example::write_json(json_path, js);
-  std::printf("\nwrote %s and the trajectory CSV files in %s\n", json_path.c_str(), args.out_dir.c_str());
+  out.json(js);
   if (args.plots) {
-    example::plot_profile(args.out_dir / "vls1_velocity.png", "VLS-1: velocity relative to the Earth (Fig. 5)", 3,
-                          "relative speed [m/s]", curves);
-    example::plot_profile(args.out_dir / "vls1_altitude.png", "VLS-1: altitude (Fig. 6)", 2, "altitude [km]", curves);
-    example::plot_profile(args.out_dir / "vls1_dynamic_pressure.png", "VLS-1: dynamic pressure (Fig. 7)", 7,
-                          "dynamic pressure [kPa]", curves);
-    std::printf("wrote vls1_velocity.png, vls1_altitude.png, vls1_dynamic_pressure.png in %s\n", args.out_dir.c_str());
+    out.plot("vls1_velocity.png", "VLS-1: velocity relative to the Earth (Fig. 5)", 3, "relative speed [m/s]", curves);
+    out.plot("vls1_altitude.png", "VLS-1: altitude (Fig. 6)", 2, "altitude [km]", curves);
+    out.plot("vls1_dynamic_pressure.png", "VLS-1: dynamic pressure (Fig. 7)", 7, "dynamic pressure [kPa]", curves);
   }
+  out.commit();
+  std::printf("\nwrote %s and the trajectory CSV files in %s\n", out.json_path().c_str(), args.out_dir.c_str());
+  if (args.plots)
+    std::printf("wrote vls1_velocity.png, vls1_altitude.png, vls1_dynamic_pressure.png in %s\n", args.out_dir.c_str());
   if (!all_converged) {
     std::printf("\nWARNING: at least one optimisation did not converge (see the status column).\n");
     return 2;

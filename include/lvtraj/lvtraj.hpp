@@ -42,6 +42,7 @@
 #include "lvtraj/mission/hybrid.hpp"
 #include "lvtraj/mission/max_payload.hpp"
 
+#include "lvtraj/io/output_files.hpp"
 #include "lvtraj/io/trajectory_csv.hpp"
 
 #include "lvtraj/vehicles/ariane5.hpp"

@@ -13,3 +13,11 @@ add_executable(test_outputs outputs_test.cpp)
 target_link_libraries(test_outputs PRIVATE lvtraj::lvtraj GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(test_outputs DISCOVERY_MODE PRE_TEST
                      PROPERTIES FIXTURES_REQUIRED example_outputs ENVIRONMENT LVTRAJ_EXAMPLE_OUTPUT=${_out})
+
+# Every example's command line fed bad input (issue 10): exit codes, messages, previous outputs untouched.
+add_executable(test_bad_input_cli bad_input_cli_test.cpp)
+target_link_libraries(test_bad_input_cli PRIVATE GTest::gtest_main)
+target_compile_definitions(test_bad_input_cli PRIVATE LVTRAJ_VLS1_EXE="$<TARGET_FILE:vls1>"
+                           LVTRAJ_ARIANE5_EXE="$<TARGET_FILE:ariane5>" LVTRAJ_VLS_ALFA_EXE="$<TARGET_FILE:vls_alfa>")
+add_dependencies(test_bad_input_cli vls1 ariane5 vls_alfa)
+gtest_discover_tests(test_bad_input_cli DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
