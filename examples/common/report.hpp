@@ -61,7 +61,6 @@ struct range {
   static range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
   static range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
   static range open(double lo, double hi) { return {lo, hi, true, true}; }
-  static range closed(double lo, double hi) { return {lo, hi, false, false}; }
   [[nodiscard]] bool contains(double v) const {
     return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   }
@@ -82,16 +81,17 @@ class cli {
   bool plots = true;
 
   /// Parses the command line; `--help` prints the options and `keys` (the override keys) and exits 0.
-  /// \throws usage_error for an unknown option, a missing value, a repeated option, a `--set` without `=` or a
-  ///        key given twice
+  /// \throws usage_error for an unknown option, a missing value, a `--set` without `=` or a key given twice
   static cli parse(int argc, char** argv, const std::string& name, const std::string& description, const std::string& keys) {
     cli c;
     CLI::App app{description, name};
     app.footer(keys);
     std::string out = c.out_dir.string(), json;
     std::vector<std::string> sets;
-    app.add_option("--out", out, "output directory (created if missing)");
-    app.add_option("--json", json, "JSON summary path (default DIR/" + name + ".json)");
+    // A repeated --out or --json takes the last (scripts/main-job.sh passes `--out out` before the user's options).
+    app.add_option("--out", out, "output directory (created if missing)")->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+    app.add_option("--json", json, "JSON summary path (default DIR/" + name + ".json)")
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
     bool no_plots = false;
     app.add_flag("--no-plots", no_plots, "do not draw the PNG figures (no gnuplot needed)")->disable_flag_override();
     app.add_option("--set", sets, "override an input, key=value (repeatable; keys below)")->allow_extra_args(false);
@@ -129,8 +129,7 @@ class cli {
     const std::string& text = **it;
     const std::string expected = "a number " + allowed.str();
     double v = 0.0;
-    const char* first = text.data() + (text.size() > 1 && text[0] == '+' && text[1] != '-' ? 1 : 0);
-    const auto [end, ec] = std::from_chars(first, text.data() + text.size(), v);
+    const auto [end, ec] = std::from_chars(digits(text), text.data() + text.size(), v);
     if (text.empty()) fail(key, text, expected + ", got an empty value");
     if (ec == std::errc::result_out_of_range) fail(key, text, expected + " (this one is beyond the range of a double)");
     if (ec != std::errc{} || end != text.data() + text.size()) fail(key, text, expected);
@@ -152,8 +151,7 @@ class cli {
     const std::string& text = **it;
     const std::string expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     Int v{};
-    const char* first = text.data() + (text.size() > 1 && text[0] == '+' && text[1] != '-' ? 1 : 0);
-    const auto [end, ec] = std::from_chars(first, text.data() + text.size(), v);
+    const auto [end, ec] = std::from_chars(digits(text), text.data() + text.size(), v);
     if (text.empty()) fail(key, text, expected + ", got an empty value");
     if (ec != std::errc{} || end != text.data() + text.size() || v < lo || v > hi) fail(key, text, expected);
     target = v;
@@ -211,6 +209,11 @@ class cli {
     const auto it = overrides_.find(key);
     if (it == overrides_.end()) return std::nullopt;
     return &it->second;
+  }
+  /// Where std::from_chars starts reading: after one leading '+' (which it does not accept itself) before a sign-free
+  /// rest, so that "+5" reads as 5 and "+-5", "++5" stay errors.
+  static const char* digits(const std::string& text) {
+    return text.data() + (text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+' ? 1 : 0);
   }
   [[noreturn]] static void fail(const std::string& key, const std::string& text, const std::string& expected) {
     throw usage_error("--set " + key + "=" + text + ": expected " + expected);

@@ -127,13 +127,13 @@ class BadInput : public ::testing::Test {
     for (const auto& f : ex.outputs) std::ofstream(d / f) << "previous " << f << " of a good run\n";
     return d;
   }
-  /// Runs `c` on `ex` with `--out` the previous outputs' directory (first, so that a later `--out` in c.args is
-  /// a repeated option) and checks the exit code, the message and that the directory is unchanged.
+  /// Runs `c` on `ex` with `--out` the previous outputs' directory (first: a later `--out` in c.args takes over,
+  /// as a repeated option does) and checks the exit code, the message and that the directory is unchanged.
   void check(const example& ex, const bad_case& c, const std::string* path = nullptr) {
     const fs::path dir = previous(ex);
     const auto before = snapshot(dir);
-    std::vector<std::string> args = c.args;
-    if (std::find(args.begin(), args.end(), "--out") == args.end()) args.insert(args.begin(), {"--out", dir.string()});
+    std::vector<std::string> args{"--out", dir.string()};
+    args.insert(args.end(), c.args.begin(), c.args.end());
     const auto r = run(ex.exe, args, scratch, path);
     std::string shown;
     for (const auto& a : c.args) shown += " '" + a + "'";
@@ -160,7 +160,6 @@ std::vector<bad_case> common_cases(const fs::path& scratch) {
       {{"positional"}, 1, "positional"},
       {{"--out"}, 1, "--out"},
       {{"--json"}, 1, "--json"},
-      {{"--out", "a", "--out", "b"}, 1, "--out"},
       {{"--out", ""}, 1, "--out: expected a directory"},
       {{"--json", ""}, 1, "--json: expected a file path"},
       {{"--no-plots=1"}, 1, "no-plots"},
@@ -278,6 +277,9 @@ TEST_F(BadInput, EvaluationFailedPrintsNoPayloadAndWritesNothing) {
   const auto& vls1 = examples()[0];
   check(vls1, {{"--set", "stage1.isp_s=50"}, 2, "no payload: evaluation failed: the flight ends in ground impact at t =",
                "270.50", false});
+  // Overrides are echoed at full precision (before: %f, so 50.000000001 showed as 50.000000).
+  check(vls1, {{"--set", "stage1.isp_s=50.000000001"}, 2, "Inputs changed on the command line: stage1.isp_s = 50.000000001",
+               {}, false});
   const auto& a5 = examples()[1];
   check(a5, {{"--set", "boosters.isp_vacuum_s=30", "--set", "boosters.isp_sea_level_s=20"}, 2,
              "no payload: evaluation failed: the flight ends in ground impact at t =", {}, false});

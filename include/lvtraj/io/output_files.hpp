@@ -104,8 +104,11 @@ class staged_outputs {
   /// \throws output_error if no temporary can be created beside `final`
   std::filesystem::path stage(const std::filesystem::path& final) {
     std::error_code ec;
-    const std::filesystem::path target =
-        std::filesystem::is_symlink(final, ec) ? std::filesystem::canonical(final) : final;  // replace the link's file
+    std::filesystem::path target = final;
+    if (std::filesystem::is_symlink(final, ec)) {  // replace the file the link points at, keep the link
+      const auto resolved = std::filesystem::canonical(final, ec);
+      if (!ec) target = resolved;
+    }
     const auto st = std::filesystem::status(target, ec);
     const bool in_place = std::filesystem::exists(st) && !std::filesystem::is_regular_file(st);
     files_.push_back({target, in_place ? target : detail::make_temporary(target, final)});
