@@ -50,6 +50,7 @@
 #include "lvtraj/mission/start.hpp"
 #include "lvtraj/mission/targets.hpp"
 
+#include "lvtraj/io/output_files.hpp"
 #include "lvtraj/io/trajectory_csv.hpp"
 
 #include "lvtraj/vehicles/ariane5.hpp"
