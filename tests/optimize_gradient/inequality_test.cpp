@@ -239,6 +239,34 @@ TEST(GradientProjectionInequalities, HS118) {
   expect_hs<hs118>("HS118", x0, xstar, 664.82045);
 }
 
+// Convex problems (convex f and g, linear c): every KKT point is the global optimum, so the solver must reach f*
+// from any start. Starts spread over a box by a Weyl sequence (x0_i = lo_i + (hi_i - lo_i) frac(k sqrt(p_i)), p_i the
+// i-th prime), infeasible ones included; this exercises adding, dropping and releasing in the active set.
+template <class Problem>
+void expect_global_from_many_starts(const char* name, const vec<Problem::num_variables>& lo,
+                                    const vec<Problem::num_variables>& hi, double fstar) {
+  constexpr int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47};
+  static_assert(Problem::num_variables <= 15);
+  for (int k = 1; k <= 10; ++k) {
+    vec<Problem::num_variables> x0;
+    for (int i = 0; i < Problem::num_variables; ++i) {
+      const double w = k * std::sqrt(static_cast<double>(primes[i]));
+      x0(i) = lo(i) + (hi(i) - lo(i)) * (w - std::floor(w));
+    }
+    const auto r = run(name, Problem{}, x0);
+    EXPECT_EQ(r.status, status<Problem>::converged) << name << " start " << k << ": " << r.message();
+    EXPECT_NEAR(r.f, fstar, x_tolerance * std::max(1.0, std::abs(fstar))) << name << " start " << k;
+  }
+}
+
+TEST(GradientProjectionInequalities, ConvexProblemsFromManyStarts) {
+  expect_global_from_many_starts<hs21>("HS21 multi", vec<2>(-10, -50), vec<2>(50, 50), -99.96);
+  expect_global_from_many_starts<hs35>("HS35 multi", vec<3>::Constant(-1), vec<3>::Constant(5), 1.0 / 9);
+  expect_global_from_many_starts<hs43>("HS43 multi", vec<4>::Constant(-3), vec<4>::Constant(3), -44);
+  expect_global_from_many_starts<hs76>("HS76 multi", vec<4>::Zero(), vec<4>::Constant(3), -103.0 / 22);
+  expect_global_from_many_starts<hs118>("HS118 multi", hs118::lower_bounds(), hs118::upper_bounds(), 664.82045);
+}
+
 // --- failures ----------------------------------------------------------------------------------------------------
 
 // x1^2 + x2^2 <= 1 and x1 >= 2 cannot both hold: the L1 violation max(0, x1^2 + x2^2 - 1) + max(0, 2 - x1) is at

@@ -12,7 +12,10 @@
 ///      N&W §16.7 / §18.6). W is the working set of inequalities (N&W §16.5, Algorithm 16.3; §18.2 IQP): it starts
 ///      with those within constraint_tolerance of their bound; one outside W whose linearisation g + G d <= 0 the
 ///      step violates is added (the most violated first, one at a time), a working one whose multiplier has the
-///      wrong sign (nu < 0) is dropped and not taken back in that iteration, and the QP is solved again;
+///      wrong sign (nu < 0) is dropped and not taken back in that iteration, and the QP is solved again. With
+///      inequalities the held bounds join this primal-dual loop: a held bound whose multiplier has the wrong sign,
+///      or that keeps a working inequality from being met, is released for the iteration (without inequalities the
+///      bounds follow the rule above alone, unchanged);
 ///      with B = L L' (Cholesky) and u = L' d it is the metric-B version of Jacob's step
 ///          u = -(I - Jt^+ Jt) L^-1 g  -  Jt^+ c,     Jt = J L^-T,
 ///      i.e. a null-space (projected-gradient) step plus the minimum-norm restoration step; Jt^+ is the
@@ -26,9 +29,10 @@
 ///      alone, d = -A^+ v on the equalities and the violated (working) inequalities, with backtracking on the L1
 ///      violation; when that cannot reduce it either (or A'v ~ 0 with v != 0: a stationary point of the squared
 ///      violation) the problem is reported infeasible.
-/// Converged means the KKT conditions hold to the tolerances (N&W Theorem 12.1, eq. 12.34): ||P grad_f|| on the
-/// bounds and working inequalities that are active (g_i >= -constraint_tolerance), nu_i >= 0 for those, the others
-/// with nu_i = 0 (complementarity), and the violation (equalities and max(0, g_i)) below constraint_tolerance.
+/// With inequalities, converged means the KKT conditions hold to the tolerances (N&W Theorem 12.1, eq. 12.34):
+/// ||P grad_f|| on the held bounds and the working inequalities that are active (g_i >= -constraint_tolerance),
+/// nu_i >= 0 for those and the right sign for the bound multipliers, nu_i = 0 for the others (complementarity), and
+/// the violation (equalities and max(0, g_i)) below constraint_tolerance.
 /// With `options::quasi_newton = false` B stays the identity and step 2 is exactly Jacob's projected gradient plus
 /// restoration,  d = -P g - J'(J J')^-1 c,  P = I - J'(J J')^-1 J.
 ///
