@@ -166,7 +166,7 @@ class gradient_projection_core {
     /// ||P g||_inf (scaled projected gradient), or the largest wrong-signed (negative) scaled nu if larger
     double projected_gradient_norm = std::numeric_limits<double>::quiet_NaN();
     int active_bounds = 0;                          ///< variables held at a bound at x
-    int active_inequalities = 0;                    ///< inequalities in the working set with |g_i| <= tolerance
+    int active_inequalities = 0;                    ///< working-set inequalities with g_i >= -constraint_tolerance
 
     [[nodiscard]] bool converged() const noexcept { return status == gradient_projection_core::status::converged; }
 
