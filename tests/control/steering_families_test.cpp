@@ -221,6 +221,10 @@ TEST(ByPhase, LayoutOfTheExtraStates) {
   static_assert(chain::needs_inertial_state);  // because of the primer
   static_assert(!control::by_phase<control::angle_table<3>, control::linear_tangent>::needs_inertial_state);
   static_assert(control::steering_law<chain>);
+  // The inertial vectors are formed only while the primer flies: the table and the linear tangent do not pay.
+  EXPECT_FALSE(control::needs_inertial_state_in(chained, 1));
+  EXPECT_FALSE(control::needs_inertial_state_in(chained, 2));
+  EXPECT_TRUE(control::needs_inertial_state_in(chained, 3));
   EXPECT_EQ(chained.breakpoints().size(), 4u);
   EXPECT_EQ(chained.breakpoints()[1], 10.0);
 }

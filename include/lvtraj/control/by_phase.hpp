@@ -62,6 +62,13 @@ struct by_phase {
     });
   }
 
+  /// Whether the law flying sub-phase `phase` reads the inertial vectors (the others do not pay for them).
+  [[nodiscard]] bool needs_inertial_state_in(std::size_t phase) const noexcept {
+    bool needed = false;
+    with(segment_of(phase), [&](const auto& law, auto) { needed = control::needs_inertial_state_in(law, phase); });
+    return needed;
+  }
+
   /// The segment flying sub-phase `phase`: the last j with first[j] <= phase.
   [[nodiscard]] std::size_t segment_of(std::size_t phase) const noexcept {
     std::size_t j = 0;
@@ -156,7 +163,7 @@ struct by_phase {
     s.burning = c.burning;
     s.phase = c.phase;
     s.phase_start = value(extra[clock]);
-    if constexpr (needs_inertial_state) {  // otherwise they were never formed
+    if constexpr (needs_inertial_state) {  // otherwise they were never formed (zero where not needed)
       s.position = c.position;
       s.velocity = c.velocity;
       s.up = c.up;

@@ -17,6 +17,7 @@
 ///   - optionally `S::needs_inertial_state` (a `static constexpr bool`): when true, the context's inertial vectors
 ///     (position, velocity and the local basis in inertial coordinates) are filled; otherwise they are left
 ///     uninitialised and cost nothing (the 1st formulation works in its local frame and never forms them);
+///     A law that reads them in some sub-phases only may say so with `s.needs_inertial_state_in(phase)`;
 ///   - optionally `s.on_phase_start(ctx, extra)`: called by the simulator at the start of every sub-phase it flies
 ///     (the first included, after the initial values), with a double context at that instant, so that a law can
 ///     (re)initialise its extra states when its phase begins (`control::by_phase`);
@@ -73,6 +74,15 @@ inline constexpr bool needs_inertial_state = [] {
   if constexpr (requires { S::needs_inertial_state; }) return static_cast<bool>(S::needs_inertial_state);
   else return false;
 }();
+
+/// Whether the law reads the inertial vectors in sub-phase `phase`: S::needs_inertial_state, narrowed by an
+/// optional `s.needs_inertial_state_in(phase)` (control::by_phase: only while a law that needs them is active).
+template <class S>
+[[nodiscard]] bool needs_inertial_state_in(const S& s, std::size_t phase) {
+  if constexpr (!needs_inertial_state<S>) return false;
+  else if constexpr (requires { s.needs_inertial_state_in(phase); }) return s.needs_inertial_state_in(phase);
+  else return true;
+}
 
 /// Pitch and yaw of the unit direction d (inertial coordinates) in the context's local basis: the inverse of
 /// dynamics::thrust_direction, d = sin(beta) cos(delta) up + cos(beta) cos(delta) e_theta + sin(delta) e_h.

@@ -34,8 +34,8 @@ struct phase_rhs {
   double phase_start = 0.0;            ///< [s] when this sub-phase started (the steering context's)
 
   /// The steering law's view of the state x (in this formulation's chart) with kinematics k at time t. The inertial
-  /// vectors are formed only for a law that needs them (control::needs_inertial_state), from the formulation's
-  /// local frame.
+  /// vectors are formed only for a law that needs them (control::needs_inertial_state, and in this sub-phase:
+  /// control::needs_inertial_state_in), from the formulation's local frame.
   template <class Scalar, class X>
   [[nodiscard]] control::steering_context<Scalar> context(const X& x, const dynamics::kinematics<Scalar>& k,
                                                          const Scalar& t) const {
@@ -50,12 +50,16 @@ struct phase_rhs {
     c.phase = phase;
     c.phase_start = phase_start;
     if constexpr (control::needs_inertial_state<Steering>) {
-      const Eigen::Matrix<Scalar, 3, 3> frame = Formulation::local_frame(x, t, env->planet);
-      c.up = frame * k.up;
-      c.e_theta = frame * k.e_theta;
-      c.e_h = frame * k.e_h;
-      c.position = k.r * c.up;
-      c.velocity = frame * k.v_inertial;
+      if (control::needs_inertial_state_in(*steering, phase)) {
+        const Eigen::Matrix<Scalar, 3, 3> frame = Formulation::local_frame(x, t, env->planet);
+        c.up = frame * k.up;
+        c.e_theta = frame * k.e_theta;
+        c.e_h = frame * k.e_h;
+        c.position = k.r * c.up;
+        c.velocity = frame * k.v_inertial;
+      } else {  // not read in this phase (control::by_phase with an in-plane law active): zero, not formed
+        c.up = c.e_theta = c.e_h = c.position = c.velocity = dynamics::vec3<Scalar>::Zero();
+      }
     }
     return c;
   }
