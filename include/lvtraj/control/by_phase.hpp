@@ -20,6 +20,7 @@
 
 #include "lvtraj/control/steering.hpp"
 #include "lvtraj/core/error.hpp"
+#include "lvtraj/core/scalar.hpp"
 
 namespace lvtraj::control {
 

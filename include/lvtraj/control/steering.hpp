@@ -40,6 +40,7 @@
 #include <cstddef>
 #include <string>
 
+#include "lvtraj/core/scalar.hpp"
 #include "lvtraj/dynamics/forces.hpp"
 #include "lvtraj/dynamics/kinematics.hpp"
 
@@ -92,8 +93,8 @@ template <class Scalar>
                                                           const dynamics::vec3<Scalar>& d) {
   using std::asin;
   using std::atan2;
-  const Scalar along_h = d.dot(c.e_h);
-  return {atan2(d.dot(c.up), d.dot(c.e_theta)), asin(along_h > 1 ? Scalar(1) : (along_h < -1 ? Scalar(-1) : along_h))};
+  const Scalar along_h = d.dot(c.e_h);  // clamped against round-off: |d| = 1
+  return {atan2(d.dot(c.up), d.dot(c.e_theta)), asin(value(along_h) > 1 ? Scalar(1) : (value(along_h) < -1 ? Scalar(-1) : along_h))};
 }
 
 template <class S>

@@ -11,6 +11,10 @@
 /// the limit is re-taken to the crossing time, located on the step's interpolant, and the jettison lands there.
 /// The flight stops with a status on ground impact, a non-finite state, a collapsed step or the step limit.
 ///
+/// Steering: the law sees the running sub-phase index and the sub-phase's start time in its context; at every
+/// sub-phase start it may (re)initialise its extra states (initial_extra_at at the first one flown, then
+/// on_phase_start at each: control/steering.hpp, control/by_phase.hpp).
+///
 /// Formulations with a singular start (the planet-fixed one at V = 0 and gamma = 90 deg) are started in the
 /// Cartesian chart and switched exactly once their `regular()` predicate holds.
 ///
