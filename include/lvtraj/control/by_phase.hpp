@@ -20,6 +20,7 @@
 
 #include "lvtraj/control/steering.hpp"
 #include "lvtraj/core/error.hpp"
+#include "lvtraj/core/scalar.hpp"
 
 namespace lvtraj::control {
 
@@ -60,6 +61,13 @@ struct by_phase {
     each([](const auto& law, auto) {
       if constexpr (requires { law.validate(); }) law.validate();
     });
+  }
+
+  /// Whether the law flying sub-phase `phase` reads the inertial vectors (the others do not pay for them).
+  [[nodiscard]] bool needs_inertial_state_in(std::size_t phase) const noexcept {
+    bool needed = false;
+    with(segment_of(phase), [&](const auto& law, auto) { needed = control::needs_inertial_state_in(law, phase); });
+    return needed;
   }
 
   /// The segment flying sub-phase `phase`: the last j with first[j] <= phase.
@@ -156,7 +164,7 @@ struct by_phase {
     s.burning = c.burning;
     s.phase = c.phase;
     s.phase_start = value(extra[clock]);
-    if constexpr (needs_inertial_state) {  // otherwise they were never formed
+    if constexpr (needs_inertial_state) {  // otherwise they were never formed (zero where not needed)
       s.position = c.position;
       s.velocity = c.velocity;
       s.up = c.up;
