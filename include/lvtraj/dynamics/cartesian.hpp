@@ -51,6 +51,11 @@ struct cartesian {
     using std::sqrt;
     return sqrt(s[x] * s[x] + s[y] * s[y] + s[z] * s[z]);
   }
+  /// Radial speed r . v / |r| [m/s] (the ground-impact test: an impact is a descent through the surface).
+  template <class V>
+  [[nodiscard]] static auto radial_speed(const V& s) {
+    return (s[x] * s[vx] + s[y] * s[vy] + s[z] * s[vz]) / radius(s);
+  }
 
   template <class V>
   [[nodiscard]] static cartesian_state to_cartesian(const V& s, double /*t*/, const earth::spherical&) {

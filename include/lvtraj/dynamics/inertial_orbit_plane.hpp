@@ -2,7 +2,8 @@
 /// \file Formulation (a), the paper's first: inertial spherical coordinates with a moving orbit plane
 /// (Schlingloff 2005). State [r, u, v, Omega, i, omega, m]: u radial and v horizontal inertial speed, Omega the
 /// right ascension of the ascending node, i the inclination, omega the argument of latitude (notes: not of
-/// periapsis). Singular at v = 0 and at i = 0 or pi (an equatorial orbit plane has no node).
+/// periapsis). Singular at v = 0 and at i = 0 or pi (an equatorial orbit plane has no node): a launch from the
+/// equator (i = 0 at lift-off) is flown in the Cartesian start-up chart until `regular()` holds (simulate/fly.hpp).
 ///
 /// Its natural frame is (up, e_theta, e_h): radial, in-plane horizontal along v, orbit normal. In it the Earth's
 /// rotation axis is z = (sin i sin omega, sin i cos omega, cos i), so the air-relative velocity is
@@ -18,6 +19,13 @@ struct inertial_orbit_plane {
   static constexpr int size = 7;
   static constexpr const char* name = "1st formulation (inertial, orbit plane)";
   enum index : int { r = 0, u, v, raan, inclination, arg_latitude, mass };
+
+  /// Smallest sin i integrated in these coordinates. Eqs. 6 and 8 divide by sin i: an out-of-plane force turns
+  /// the node at f_z sin(omega) / (v sin i), and Omega and omega separately are ill-conditioned (their roundoff
+  /// grows like eps / sin i; only Omega + omega is defined at i = 0). Below 1e-3 (i < 0.057 deg, a plane
+  /// within 6.4 km of the equator at one Earth radius) the flight stays in the exact Cartesian chart; above
+  /// it the amplification is at most 1e3. The result does not depend on the value (tested at sites either side).
+  static constexpr double min_sin_inclination = 1e-3;
 
   template <class Scalar, class V>
   [[nodiscard]] static kinematics<Scalar> kinematics_of(const V& s, const Scalar& /*t*/, const earth::spherical& e) {
@@ -60,6 +68,19 @@ struct inertial_orbit_plane {
   [[nodiscard]] static auto radius(const V& s) {
     return s[r];
   }
+  /// Radial speed u [m/s] (Eq. 3; the ground-impact test).
+  template <class V>
+  [[nodiscard]] static auto radial_speed(const V& s) {
+    return s[u];
+  }
+
+  /// True where these coordinates are regular enough to integrate: inertial horizontal speed v = |r x v| / r at
+  /// least `min_horizontal_speed` and sin i at least `min_sin_inclination` (the orbit plane has a node).
+  [[nodiscard]] static bool regular(const cartesian_state& c, const earth::spherical&, double min_horizontal_speed) {
+    const Eigen::Vector3d h = c.position.cross(c.velocity);
+    const double hn = h.norm();
+    return hn >= min_horizontal_speed * c.position.norm() && std::hypot(h[0], h[1]) >= min_sin_inclination * hn;
+  }
 
   template <class V>
   [[nodiscard]] static cartesian_state to_cartesian(const V& s, double /*t*/, const earth::spherical&) {
@@ -79,7 +100,7 @@ struct inertial_orbit_plane {
     s[r] = rr;
     s[u] = R.dot(W) / rr;
     s[v] = hn / rr;
-    s[inclination] = std::acos(h[2] / hn);
+    s[inclination] = std::atan2(std::hypot(h[0], h[1]), h[2]);  // acos(h_z / |h|) loses i below ~1e-8 rad
     s[raan] = std::atan2(h[0], -h[1]);
     const Eigen::Vector3d node(std::cos(s[raan]), std::sin(s[raan]), 0.0);
     const Eigen::Vector3d up = R / rr;

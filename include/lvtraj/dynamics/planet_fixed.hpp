@@ -75,6 +75,12 @@ struct planet_fixed {
   [[nodiscard]] static auto radius(const V& s) {
     return s[r];
   }
+  /// Radial speed V sin gamma [m/s] (Eq. 15; the ground-impact test).
+  template <class V>
+  [[nodiscard]] static auto radial_speed(const V& s) {
+    using std::sin;
+    return s[speed] * sin(s[flight_path]);
+  }
 
   template <class V>
   [[nodiscard]] static cartesian_state to_cartesian(const V& s, double t, const earth::spherical& e) {
@@ -93,7 +99,7 @@ struct planet_fixed {
     const Eigen::Vector3d& R = c.position;
     const double rr = R.norm();
     const double lam = std::atan2(R[1], R[0]);
-    const double phi = std::asin(R[2] / rr);
+    const double phi = std::atan2(R[2], std::hypot(R[0], R[1]));  // asin(z / r) can be NaN by roundoff
     const double cl = std::cos(lam), sl = std::sin(lam), cp = std::cos(phi), sp = std::sin(phi);
     const Eigen::Vector3d U(cp * cl, cp * sl, sp), E(-sl, cl, 0.0), N(-sp * cl, -sp * sl, cp);
     const Eigen::Vector3d v_rel = c.velocity - Eigen::Vector3d(-e.rotation_rate() * R[1], e.rotation_rate() * R[0], 0.0);
@@ -103,7 +109,7 @@ struct planet_fixed {
     s[longitude] = std::remainder(lam - e.rotation_rate() * t, 2 * std::numbers::pi);
     s[latitude] = phi;
     s[speed] = VV;
-    s[flight_path] = VV > 0.0 ? std::asin(up / VV) : std::numbers::pi / 2;
+    s[flight_path] = VV > 0.0 ? std::atan2(up, std::hypot(east, north)) : std::numbers::pi / 2;  // asin(up / V) can be NaN
     s[heading] = std::atan2(north, east);
     s[mass] = c.mass;
   }

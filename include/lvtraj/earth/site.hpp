@@ -1,5 +1,6 @@
 #pragma once
 /// \file A launch site on the spherical Earth.
+#include <cmath>
 #include <numbers>
 
 #include "lvtraj/core/error.hpp"
@@ -14,8 +15,18 @@ struct site {
   double longitude = 0.0;
   double altitude = 0.0;
 
+  /// [rad] Smallest distance of a site from a pole. At a pole "due east" (the direction of the pad's motion,
+  /// omega_E x r, along which the flight's plane is laid) is undefined; a pole typed as +-90 deg lands 6e-17 rad
+  /// off it in double, and its "east" is an artifact of that rounding. 1e-6 rad keeps the pad 6.4 m (a vehicle's
+  /// size) off the rotation axis, so east is a physical direction. The margin is physical, not numerical: the
+  /// three formulations agree to 1 cm down to 1e-10 deg from the pole (measured on VLS-1).
+  static constexpr double pole_margin = 1e-6;
+
   void validate() const {
-    check::in_range("site.latitude", latitude, -std::numbers::pi / 2, std::numbers::pi / 2);
+    check::finite("site.latitude", latitude);
+    if (!(std::abs(latitude) <= std::numbers::pi / 2 - pole_margin))
+      throw invalid_input("site.latitude", latitude,
+                          "a latitude [rad] with |latitude| <= pi/2 - 1e-6 (90 deg less 5.7e-5 deg): due east is undefined at a pole");
     check::in_range("site.longitude", longitude, -2 * std::numbers::pi, 2 * std::numbers::pi);
     check::non_negative("site.altitude", altitude);
   }

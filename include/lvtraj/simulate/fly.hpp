@@ -7,17 +7,22 @@
 /// jettison or a coast end; the event's jettison is then applied to the mass and the next sub-phase starts. A
 /// fairing jettison and the steering law's `breakpoints()` (if it has them: the pitch program's knots) are landed
 /// on the same way. A fairing whose jettison time is at or before a phase start is jettisoned there.
-/// The flight stops with a status on ground impact, a non-finite state, a collapsed step or the step limit.
+/// The flight stops with a status on ground impact, a non-finite state, a collapsed step, the step limit or the
+/// sample limit.
 ///
-/// Formulations with a singular start (the planet-fixed one at V = 0 and gamma = 90 deg) are started in the
-/// Cartesian chart and switched exactly once their `regular()` predicate holds.
+/// Formulations with a singular start (the planet-fixed one at V = 0 and gamma = 90 deg, the 1st one in an
+/// equatorial orbit plane) are started in the Cartesian chart and switched exactly once their `regular()`
+/// predicate holds; a flight that never becomes regular (due east from the equator) stays in the Cartesian chart,
+/// which is exact. Event and final states are reported in the formulation's coordinates all the same.
 ///
 /// Allocation: without dense output, a flight allocates nothing (the stepper, states and event table are fixed
-/// size). With `options.sample_interval > 0` the sample vector is reserved once, up front; samples are taken every
-/// interval after the start and at both ends of every sub-phase (so plotted phases join).
+/// size). With `options.sample_interval > 0` the sample vector is reserved once, up front (at most
+/// `options.max_samples`); samples are taken every interval after the start and at both ends of every sub-phase
+/// (so plotted phases join), and the flight stops with status sample_limit once max_samples are recorded.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <tuple>
@@ -98,8 +103,12 @@ class flight {
     }
     dt_ = opt_.initial_step;
     if (opt_.sample_interval > 0.0) {
-      next_sample_ = t_ + opt_.sample_interval;  // the start itself is sampled as the first phase's start
-      res_.samples.reserve(static_cast<std::size_t>(estimated_duration() / opt_.sample_interval) + 4 * Vehicle::max_events);
+      sample_origin_ = t_;  // the start itself is sampled as the first phase's start
+      intervals_sampled_ = 0;
+      // clamped in double before the cast (the quotient may exceed any integer, e.g. a 1e300 s coast)
+      const double wanted = estimated_duration() / opt_.sample_interval + 4.0 * Vehicle::max_events;
+      const double cap = static_cast<double>(opt_.max_samples);
+      res_.samples.reserve(static_cast<std::size_t>(wanted < cap ? wanted : cap));  // NaN or inf: the cap
     }
     record(first_phase_ == 0 ? vehicle::event_kind::liftoff : vehicle::event_kind::resume, -1, 0, 0.0);
 
@@ -161,8 +170,9 @@ class flight {
   void fly_phase(const vehicle::phase<Aero>& ph, int element) {
     set_mass(mass() - pending_drop_);
     pending_drop_ = 0.0;
-    if (opt_.sample_interval > 0.0) res_.samples.push_back(observe(inertial(), t_, ph, x_));  // phase start
-    const double t_end = t_ + ph.duration;
+    if (opt_.sample_interval > 0.0 && !push_sample(observe(inertial(), t_, ph, x_))) return;  // phase start
+    const double t_start = t_, m_start = mass(), t_end = t_ + ph.duration;
+    double jettisoned = 0.0;
     // Interior boundaries: the fairing jettison (an event) and the steering law's breakpoints (kinks of the pitch
     // program), so that no step straddles a mass or a control discontinuity.
     std::array<double, max_breakpoints + 1> cuts{};
@@ -179,13 +189,19 @@ class flight {
       if (fairing_here && !fairing_gone_ && fairing.jettison_time <= t_) {  // at a phase boundary or at 0 too
         record(vehicle::event_kind::fairing_jettison, -1, 0, fairing.mass);
         set_mass(mass() - fairing.mass);
+        jettisoned += fairing.mass;
         fairing_gone_ = true;
       }
       integrate_to(i < n ? cuts[i] : t_end, ph);
+      // The mass flow is constant within a sub-phase, so its mass is exact: m = m_start - mdot (t - t_start),
+      // not the integrator's sum of steps (a 6e-11 s burn lands on a t_end whose roundoff is ~1e-4 of its
+      // duration). At the phase end, the duration itself: event masses are exact sums of the vehicle's data.
+      if (res_.status == status::ok)
+        set_mass(m_start - jettisoned - ph.propulsion.mass_flow * (i < n ? cuts[i] - t_start : ph.duration));
     }
     if (res_.status != status::ok) return;
     record(ph.end, element, ph.member, ph.drop_mass);
-    if (opt_.sample_interval > 0.0) res_.samples.push_back(observe(inertial(), t_, ph, x_));
+    if (opt_.sample_interval > 0.0 && !push_sample(observe(inertial(), t_, ph, x_))) return;
     pending_drop_ = ph.drop_mass;  // applied when the next phase starts: the final state keeps the last stage
     ++phase_index_;
   }
@@ -204,12 +220,19 @@ class flight {
       x_prev_ = x_;
       dxdt_prev_ = dxdt_;
       const double t_prev = t_;
+      const double h = dt;  // try_step shrinks dt on a rejection
       const auto outcome = startup_ ? stepper_.try_step(start, x_, dxdt_, t_, dt) : stepper_.try_step(main, x_, dxdt_, t_, dt);
       if (outcome != odeint::success) {
         ++res_.rejected_steps;
         dt_ = dt;
-        if (!(dt_ > 1e-12 * (1.0 + std::abs(t_)))) return fail(status::integration_failure);
-        continue;
+        // 8 ulps of the clock: a burn far shorter than a step is still subdivided where the clock can resolve it
+        const double min_step = 8.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::abs(t_));
+        if (dt_ > min_step) continue;
+        // The step collapsed. A sub-phase remainder itself below the clock's resolution cannot be subdivided: it
+        // is one unchecked step, whose end mass fly_phase sets exactly.
+        if (!(last && h <= min_step)) return fail(status::integration_failure);
+        if (startup_) stepper_.stepper().do_step(start, x_, dxdt_, t_, h);
+        else stepper_.stepper().do_step(main, x_, dxdt_, t_, h);
       }
       ++res_.steps;
       if (last) t_ = t_end;  // land exactly on the boundary: event times are exact sums of durations
@@ -219,9 +242,14 @@ class flight {
       }
       if (!last) dt_ = dt;  // the controller's proposal; a final step shortened to the boundary keeps the old one
       if (!x_.allFinite()) return fail(status::integration_failure);
-      if (opt_.sample_interval > 0.0) emit_samples(t_prev, ph);
+      if (opt_.sample_interval > 0.0 && !emit_samples(t_prev, ph)) return;
+      // Ground impact: below the surface and not climbing. On the pad r is the surface radius to roundoff and
+      // the first steps of a small initial step move the vehicle less than that roundoff, so the height alone
+      // would report an impact at t = h0; the radial speed of a vehicle lifting off is positive from the first
+      // step, that of one sinking into the pad negative.
       const double r = startup_ ? dynamics::cartesian::radius(x_) : Formulation::radius(x_);
-      if (r < env_.planet.radius()) {
+      const double r_dot = startup_ ? dynamics::cartesian::radial_speed(x_) : Formulation::radial_speed(x_);
+      if (r < env_.planet.radius() && !(r_dot > 0.0)) {
         record(vehicle::event_kind::ground_impact, -1, 0, 0.0);
         return fail(status::ground_impact);
       }
@@ -240,20 +268,36 @@ class flight {
 
   void fail(status s) { res_.status = s; }
 
-  /// Samples at k * interval inside the step just taken, by cubic Hermite interpolation of (x, dx/dt) at its ends.
+  /// Appends a sample, or stops the flight with status sample_limit when options.max_samples are recorded.
+  [[nodiscard]] bool push_sample(const sample& s) {
+    if (res_.samples.size() >= opt_.max_samples) {
+      fail(status::sample_limit);
+      return false;
+    }
+    res_.samples.push_back(s);
+    return true;
+  }
+
+  /// Samples at start + k * interval inside the step just taken, by cubic Hermite interpolation of (x, dx/dt) at
+  /// its ends. The k-th time is computed from k (a running sum would stop advancing once interval < ulp(t)).
+  /// Returns false when the sample limit stopped the flight.
   template <class Aero>
-  void emit_samples(double t_prev, const vehicle::phase<Aero>& ph) {
+  [[nodiscard]] bool emit_samples(double t_prev, const vehicle::phase<Aero>& ph) {
     const double h = t_ - t_prev;
-    while (next_sample_ <= t_ + 1e-9 * h) {
-      const double s = h > 0.0 ? std::min(1.0, (next_sample_ - t_prev) / h) : 1.0;
+    for (double next = next_sample(); next <= t_ + 1e-9 * h; next = next_sample()) {
+      const double s = h > 0.0 ? std::min(1.0, (next - t_prev) / h) : 1.0;
       const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s), h01 = s * s * (3 - 2 * s),
                    h11 = s * s * (s - 1);  // cubic Hermite basis
       const state_type xs = h00 * x_prev_ + (h10 * h) * dxdt_prev_ + h01 * x_ + (h11 * h) * dxdt_;
-      const auto c = startup_ ? dynamics::cartesian::to_cartesian(xs, next_sample_, env_.planet)
-                              : Formulation::to_cartesian(xs, next_sample_, env_.planet);
-      res_.samples.push_back(observe(c, next_sample_, ph, xs));
-      next_sample_ += opt_.sample_interval;
+      const auto c = startup_ ? dynamics::cartesian::to_cartesian(xs, next, env_.planet)
+                              : Formulation::to_cartesian(xs, next, env_.planet);
+      if (!push_sample(observe(c, next, ph, xs))) return false;
+      ++intervals_sampled_;
     }
+    return true;
+  }
+  [[nodiscard]] double next_sample() const {
+    return sample_origin_ + static_cast<double>(intervals_sampled_ + 1) * opt_.sample_interval;
   }
 
   template <class Aero>
@@ -298,7 +342,8 @@ class flight {
   stepper_type stepper_;
   result_type res_{};
   state_type x_, dxdt_, x_prev_, dxdt_prev_;
-  double t_ = 0.0, dt_ = 0.0, next_sample_ = 0.0, pending_drop_ = 0.0;
+  double t_ = 0.0, dt_ = 0.0, sample_origin_ = 0.0, pending_drop_ = 0.0;
+  std::size_t intervals_sampled_ = 0;
   bool fairing_gone_ = false;
   std::size_t first_phase_ = 0;
   bool startup_ = false;
@@ -322,6 +367,7 @@ template <class Formulation, class Stepper = dormand_prince5, class Vehicle, cla
     check::finite("initial_condition.time", ic->time);
     if (!ic->state.position.allFinite() || !ic->state.velocity.allFinite())
       throw invalid_input("initial_condition.state", std::nan(""), "finite");
+    if (ic->first_phase > 0) check::positive("initial_condition.state.mass", ic->state.mass);  // resumed: its own mass
   }
   detail::flight<Formulation, Stepper, Vehicle, Atmosphere, Steering> f(vehicle, env, steering, opt);
   return f.run(ic);

@@ -55,27 +55,48 @@ struct fehlberg78 {
   }
 };
 
+/// Meaningful range of the error-control tolerances, measured on VLS-1 (paper's Table 3 parameters, injection
+/// state against a flight at rtol = atol = 1e-12; tests/simulate/reliability_test.cpp re-measures both ends):
+///  - floor 1e-14 (~50 eps) for both: below 1e-13 the injection state stops improving (1.4e-4 m, the roundoff
+///    floor of ~10^3 steps), while the step count keeps growing (652 steps at 1e-13, 1028 at 1e-14, 2478 at
+///    1e-16; 10^6 at 1e-20). A bound under ~50 eps is under the roundoff of dopri5's error estimate (a sum of
+///    7 stages), so the controller would reject steps on noise.
+///  - relative ceiling 1e-7: the injection error is 1.2 m and 2.2 mm/s at 1e-7, 20 m and 0.04 m/s at 1e-6, 53 m
+///    and 0.1 m/s at 1e-5 (beyond the direct method's acceptance bounds of 10 m and 0.01 m/s: an orbit optimised
+///    at rtol 1e-5 re-flown at 1e-12 has its perigee 0.7 km low; at 1e-3, 10 km low).
+///  - absolute ceiling 1e-4 (with rtol 1e-10: 0.43 m and 0.9 mm/s at 1e-4, 6.4 m and 0.013 m/s at 1e-3); at both
+///    ceilings together 3.2 m and 6.5 mm/s, inside the acceptance bounds.
+inline constexpr double min_tolerance = 1e-14;
+inline constexpr double max_relative_tolerance = 1e-7;
+inline constexpr double max_absolute_tolerance = 1e-4;
+
 struct options {
-  double relative_tolerance = 1e-10;  ///< odeint error control, relative part
-  double absolute_tolerance = 1e-10;  ///< odeint error control, absolute part (states are O(1) or larger in SI)
+  double relative_tolerance = 1e-10;  ///< odeint error control, relative part, in [min_tolerance, max_relative_tolerance]
+  double absolute_tolerance = 1e-10;  ///< odeint error control, absolute part (SI states), in [min_tolerance, max_absolute_tolerance]
   double initial_step = 0.05;         ///< [s] first trial step
   double max_step = 0.0;              ///< [s] upper bound on a step (0: none)
   std::size_t max_steps = 1'000'000;  ///< accepted + rejected steps before the flight stops with status step_limit
   double sample_interval = 0.0;       ///< [s] > 0: record a dense trajectory sample at this interval
+  /// Most dense samples a flight records (phase ends included) before it stops with status sample_limit: bounds
+  /// the sample vector, whatever the durations, to ~13 MB (a sample is 128 bytes). 10^5 samples are a 600 s
+  /// ascent sampled every 6 ms.
+  std::size_t max_samples = 100'000;
   /// [m/s] the planet-fixed formulation takes over from the Cartesian start-up chart once the horizontal speed
-  /// relative to the Earth exceeds this (see dynamics/planet_fixed.hpp).
+  /// relative to the Earth exceeds this, the 1st formulation once the inertial horizontal speed does (and its
+  /// orbit plane is inclined; see dynamics/planet_fixed.hpp and dynamics/inertial_orbit_plane.hpp).
   double planet_fixed_min_horizontal_speed = 5.0;
   /// Fly the vehicle's sub-phases with index < phase_limit only (counted over all elements from 0), then stop
   /// with status ok: e.g. up to the start of a coast.
   std::size_t phase_limit = static_cast<std::size_t>(-1);
 
   void validate() const {
-    check::positive("options.relative_tolerance", relative_tolerance);
-    check::positive("options.absolute_tolerance", absolute_tolerance);
+    check::in_range("options.relative_tolerance", relative_tolerance, min_tolerance, max_relative_tolerance);
+    check::in_range("options.absolute_tolerance", absolute_tolerance, min_tolerance, max_absolute_tolerance);
     check::positive("options.initial_step", initial_step);
     check::non_negative("options.max_step", max_step);
     if (max_steps == 0) throw invalid_input("options.max_steps", 0.0, "> 0");
     check::non_negative("options.sample_interval", sample_interval);
+    if (max_samples == 0) throw invalid_input("options.max_samples", 0.0, "> 0");
     check::positive("options.planet_fixed_min_horizontal_speed", planet_fixed_min_horizontal_speed);
   }
 };

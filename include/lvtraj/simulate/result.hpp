@@ -16,6 +16,7 @@ enum class status {
   ground_impact,        ///< altitude fell below 0: the vehicle hit the ground (final state = first state below 0)
   step_limit,           ///< options.max_steps exceeded
   integration_failure,  ///< the state became non-finite or the step size collapsed
+  sample_limit,         ///< options.max_samples dense samples recorded (final state = where the limit was hit)
 };
 
 [[nodiscard]] constexpr const char* to_string(status s) noexcept {
@@ -24,6 +25,7 @@ enum class status {
     case status::ground_impact: return "ground impact";
     case status::step_limit: return "step limit";
     case status::integration_failure: return "integration failure";
+    case status::sample_limit: return "sample limit";
   }
   return "?";
 }
@@ -71,7 +73,7 @@ struct flight_result {
   double final_time = 0.0;
   Eigen::Matrix<double, N, 1> final_state = Eigen::Matrix<double, N, 1>::Zero();
   dynamics::cartesian_state final_inertial{};
-  std::vector<sample> samples;  ///< empty unless options.sample_interval > 0
+  std::vector<sample> samples;  ///< empty unless options.sample_interval > 0; at most options.max_samples
   std::size_t steps = 0;        ///< accepted steps
   std::size_t rejected_steps = 0;
   std::size_t rhs_evaluations = 0;
