@@ -1,0 +1,1 @@
+lvtraj_add_test(test_campaign random_vehicles_test.cpp)
