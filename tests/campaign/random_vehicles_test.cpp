@@ -78,12 +78,6 @@ class generator {
 /// (2e4 steps, ~20 ms at ~1 us per step; ~0.5 s under the sanitizers); 10 s is far above either.
 constexpr double hang_bound_s = 10.0;
 
-struct outcome {
-  simulate::status status;
-  std::size_t events;
-  double seconds;
-};
-
 template <class F>
 auto fly_timed(const random_case& c, double& seconds) {
   auto env = vls1::environment();
@@ -98,7 +92,9 @@ template <class Result>
 void expect_sound(const Result& res, const random_case& c, double seconds, const char* who) {
   EXPECT_LT(seconds, hang_bound_s) << who << ": " << c.description;
   EXPECT_LE(res.samples.capacity(), c.options.max_samples) << who << ": " << c.description;  // memory bounded
-  if (c.options.sample_interval == 0.0) EXPECT_EQ(res.samples.capacity(), 0u) << who;
+  if (c.options.sample_interval == 0.0) {
+    EXPECT_EQ(res.samples.capacity(), 0u) << who;
+  }
   if (!res.ok()) return;
   EXPECT_TRUE(res.final_state.allFinite()) << who << ": NaN behind ok, " << c.description;
   EXPECT_TRUE(res.final_inertial.position.allFinite() && res.final_inertial.velocity.allFinite()) << who;
@@ -108,32 +104,21 @@ void expect_sound(const Result& res, const random_case& c, double seconds, const
 
 /// The formulations integrate one physical model, so their states at every event differ by integration error
 /// only. For VLS-1 at rtol 1e-10 that is ~1 cm and 1e-5 m/s (tests/dynamics/equivalence_test.cpp). The random
-/// vehicles include stages burning in 1e-9 of their nominal time (accelerations up to 1e4 g), flights of up to
+/// vehicles include stages burning in 1e-9 of their nominal time (1e9 times the thrust), flights of up to
 /// ~3000 s and arcs near each chart's singularity (the planet-fixed one near vertical flight after its start-up,
-/// the 1st near v = 0), where rtol 1e-10 per step is amplified. Measured over 10,000 vehicles (this seed): at most
-/// 1.4e-5 of |r| (94 m) and 5e-5 of |v| (0.34 m/s). The bound is 1e-4 of the reference state's |r| and |v|.
+/// the 1st near v = 0, before each hands back to the Cartesian chart), where rtol 1e-10 per step is amplified.
+/// Measured over 10,000 vehicles (this seed): at most 1.2e-5 of |r| and 4e-5 of |v|. The bound is 1e-4 of the
+/// reference state's |r| and |v|.
 constexpr double relative_bound = 1e-4;
 
 struct comparison {
   double worst_position = 0.0, worst_velocity = 0.0;
 };
 
-/// What a flight's status says about the physics: flown, hit the ground, or stopped numerically (step or sample
-/// limit, non-finite state). Where a random pitch program drives the inertial horizontal speed through zero with
-/// the thrust off the vertical, the in-plane horizontal (and the thrust direction) flips: no chart integrates
-/// through, and which numerical limit trips first depends on the chart.
-enum class outcome_class { flown, ground_impact, stopped };
-outcome_class classify(simulate::status s) {
-  return s == simulate::status::ok ? outcome_class::flown
-         : s == simulate::status::ground_impact ? outcome_class::ground_impact
-                                                  : outcome_class::stopped;
-}
-
 template <class A, class B>
 void expect_same_flight(const A& a, const B& b, const random_case& c, const char* who, comparison& worst) {
-  ASSERT_EQ(classify(a.status), classify(b.status)) << who << ": " << to_string(a.status) << " vs " << to_string(b.status)
-                                                    << ", " << c.description;
-  if (a.status != b.status) return;  // both stopped numerically, at different points of the singular arc
+  ASSERT_EQ(a.status, b.status) << who << ": " << to_string(a.status) << " vs " << to_string(b.status) << ", "
+                                << c.description;
   ASSERT_EQ(a.events().size(), b.events().size()) << who << ": " << c.description;
   // The ground-impact record is the first state below the surface: it depends on each chart's step sequence.
   const std::size_t n = a.events().size() - (a.status == simulate::status::ground_impact ? 1 : 0);
@@ -154,7 +139,7 @@ TEST(Campaign, RandomVehiclesFlyAlikeInEveryFormulation) {
   const long n = env_n != nullptr ? std::atol(env_n) : 3000;
   generator gen(20261215);
   comparison worst;
-  std::size_t ok = 0, impacts = 0, other = 0, different_stops = 0;
+  std::size_t ok = 0, impacts = 0, other = 0;
   double total_s = 0.0, max_s = 0.0;
   const char* env_case = std::getenv("LVTRAJ_CAMPAIGN_CASE");  // re-fly one case alone, with details
   const long only = env_case != nullptr ? std::atol(env_case) : -1;
@@ -175,22 +160,15 @@ TEST(Campaign, RandomVehiclesFlyAlikeInEveryFormulation) {
         std::printf("  t = %.9g s, r = %.9g m, v = %.9g m/s, m = %.9g kg\n", ref.final_time, f->position.norm(),
                     f->velocity.norm(), f->mass);
     if (only >= 0) std::printf("  steps %zu %zu %zu, final times %.9g %.9g %.9g\n", ref.steps, a.steps, b.steps, ref.final_time, a.final_time, b.final_time);
-    if (a.status != ref.status || b.status != ref.status) {
-      ++different_stops;
-      std::printf("#%ld: %s / %s / %s: %s\n", i, to_string(ref.status), to_string(a.status), to_string(b.status), c.description.c_str());
-    }
     ok += ref.ok();
     impacts += ref.status == simulate::status::ground_impact;
     other += !ref.ok() && ref.status != simulate::status::ground_impact;
     expect_same_flight(a, ref, c, "1st vs Cartesian", worst);
     expect_same_flight(b, ref, c, "2nd vs Cartesian", worst);
   }
-  std::printf("%ld vehicles x 3 formulations: %zu ok, %zu ground impact, %zu stopped (of which %zu by different limits); "
+  std::printf("%ld vehicles x 3 formulations: %zu ok, %zu ground impact, %zu stopped by a limit or a non-finite state; "
               "worst event difference %.3g of |r|, %.3g of |v|; flights %.3g ms on average, %.3g ms at most (wall clock)\n",
-              n, ok, impacts, other, different_stops, worst.worst_position, worst.worst_velocity, 1e3 * total_s / (3.0 * n),
-              1e3 * max_s);
-  // Numerical stops are the absurd corner (a singular steering arc); they stay rare (measured: 1 in 3000).
-  EXPECT_LE(different_stops, static_cast<std::size_t>(n / 1000 + 1));
+              n, ok, impacts, other, worst.worst_position, worst.worst_velocity, 1e3 * total_s / (3.0 * n), 1e3 * max_s);
 }
 
 }  // namespace

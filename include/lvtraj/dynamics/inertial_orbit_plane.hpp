@@ -81,6 +81,13 @@ struct inertial_orbit_plane {
     const double hn = h.norm();
     return hn >= min_horizontal_speed * c.position.norm() && std::hypot(h[0], h[1]) >= min_sin_inclination * hn;
   }
+  /// True where a state met in flight is too close to the singularity to integrate on: v below
+  /// `min_horizontal_speed` (the simulator passes half the take-over threshold) or sin i below half
+  /// min_sin_inclination.
+  template <class V>
+  [[nodiscard]] static bool singular(const V& s, double min_horizontal_speed) {
+    return !(s[v] >= min_horizontal_speed && std::abs(std::sin(s[inclination])) >= 0.5 * min_sin_inclination);
+  }
 
   template <class V>
   [[nodiscard]] static cartesian_state to_cartesian(const V& s, double /*t*/, const earth::spherical&) {

@@ -122,6 +122,12 @@ struct planet_fixed {
     const Eigen::Vector3d up = R.normalized();
     return (v_rel - v_rel.dot(up) * up).norm() >= min_horizontal_speed;
   }
+  /// True where a state met in flight is too close to the singularity to integrate on: horizontal relative speed
+  /// V cos gamma below `min_horizontal_speed` (the simulator passes half the take-over threshold).
+  template <class V>
+  [[nodiscard]] static bool singular(const V& s, double min_horizontal_speed) {
+    return !(s[speed] * std::abs(std::cos(s[flight_path])) >= min_horizontal_speed);
+  }
 };
 
 }  // namespace lvtraj::dynamics

@@ -13,7 +13,9 @@
 /// Formulations with a singular start (the planet-fixed one at V = 0 and gamma = 90 deg, the 1st one in an
 /// equatorial orbit plane) are started in the Cartesian chart and switched exactly once their `regular()`
 /// predicate holds; a flight that never becomes regular (due east from the equator) stays in the Cartesian chart,
-/// which is exact. Event and final states are reported in the formulation's coordinates all the same.
+/// which is exact. A flight that meets a singularity later (a vertical fall, an orbit plane turned equatorial)
+/// goes back to the Cartesian chart there (`singular()`). Event and final states are reported in the
+/// formulation's coordinates all the same.
 ///
 /// Allocation: without dense output, a flight allocates nothing (the stepper, states and event table are fixed
 /// size). With `options.sample_interval > 0` the sample vector is reserved once, up front (at most
@@ -61,9 +63,13 @@ struct initial_condition {
 
 namespace detail {
 
+/// A formulation with singular regions: `regular(c, planet, speed)` says where it may take over from the Cartesian
+/// chart, `singular(x, speed / 2)` (on its own state, cheap: checked after every step) where it must hand back.
 template <class F>
-concept has_startup_chart = requires(const dynamics::cartesian_state& c, const earth::spherical& e) {
+concept has_startup_chart = requires(const dynamics::cartesian_state& c, const earth::spherical& e,
+                                     const Eigen::Matrix<double, F::size, 1>& x) {
   { F::regular(c, e, 1.0) } -> std::same_as<bool>;
+  { F::singular(x, 1.0) } -> std::same_as<bool>;
 };
 
 template <class Formulation, class Stepper, class Vehicle, class Atmosphere, class Steering>
@@ -261,6 +267,12 @@ class flight {
             startup_ = false;
             main(x_, dxdt_, t_);
           }
+        } else if (Formulation::singular(x_, 0.5 * opt_.planet_fixed_min_horizontal_speed)) {
+          // A singularity met in flight (vertical flight, an equatorial plane): back to the Cartesian chart, as
+          // exactly; the factor 2 between the two thresholds keeps the charts from alternating step by step.
+          dynamics::cartesian::from_cartesian(Formulation::to_cartesian(x_, t_, env_.planet), t_, env_.planet, x_);
+          startup_ = true;
+          start(x_, dxdt_, t_);
         }
       }
     }
