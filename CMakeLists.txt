@@ -35,10 +35,18 @@ if(PROJECT_IS_TOP_LEVEL)
   option(LVTRAJ_BUILD_TESTS "Build the GoogleTest suites" ON)
   option(LVTRAJ_BUILD_EXAMPLES "Build the examples" ON)
   option(LVTRAJ_BUILD_BENCHMARKS "Build the Google Benchmark suites" OFF)
-  option(LVTRAJ_SANITIZE "Build tests with -fsanitize=address,undefined" OFF)
-  if(LVTRAJ_SANITIZE)
-    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-    add_link_options(-fsanitize=address,undefined)
+  # ON: AddressSanitizer + UndefinedBehaviorSanitizer, with float-cast-overflow (a double-to-integer cast out of
+  # range), which GCC's "undefined" group leaves out. thread: ThreadSanitizer (scripts/test.sh builds and runs only
+  # the multi-threaded optimisation tests with it).
+  set(LVTRAJ_SANITIZE OFF CACHE STRING "Sanitizers for the tests: OFF, ON (address + undefined) or thread")
+  set_property(CACHE LVTRAJ_SANITIZE PROPERTY STRINGS OFF ON thread)
+  if(LVTRAJ_SANITIZE STREQUAL "thread")
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
+  elseif(LVTRAJ_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined,float-cast-overflow)
+    add_link_options(-fsanitize=address,undefined,float-cast-overflow)
   endif()
   add_compile_options(-Wall -Wextra -Wpedantic)
   if(LVTRAJ_BUILD_EXAMPLES)

@@ -531,7 +531,7 @@ class TrajectorySimulator {
     for (const auto& stage : vehicle.stages()) {
       if (stage->duration() <= 0.0) continue;
       x[chart->mass_index()] -= pending_drop;
-      const double t_end = t + stage->duration();
+      const double m_start = x[chart->mass_index()], t_end = t + stage->duration();
       EquationsOfMotion eom(*chart, forces, e, *stage, &res.rhs_evaluations);
       eom(x, dxdt, t);
       while (t < t_end) {
@@ -573,6 +573,8 @@ class TrajectorySimulator {
         }
       }
       if (res.status != FlightStatus::ok) break;
+      // lvtraj's exact stage-end mass (simulate/fly.hpp): the data's, not the integrator's sum of steps
+      x[chart->mass_index()] = m_start - (stage->engine() != nullptr ? stage->engine()->mass_flow() : 0.0) * stage->duration();
       pending_drop = stage->dry_mass();
     }
     res.final_time = t;

@@ -8,21 +8,12 @@
 #include "lvtraj/simulate/fly.hpp"
 #include "lvtraj/vehicles/vls1.hpp"
 
+#include "expect_rejected.hpp"
+
 namespace {
 
 using namespace lvtraj;
 namespace vls1 = vehicles::vls1;
-
-/// Expects `f()` to throw lvtraj::invalid_input whose message names `parameter`.
-template <class F>
-void expect_rejected(F&& f, const std::string& parameter) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception for " << parameter;
-  } catch (const invalid_input& e) {
-    EXPECT_NE(std::string(e.what()).find(parameter), std::string::npos) << e.what();
-  }
-}
 
 void fly(const vls1::type& v, const simulate::options& o = {}) {
   (void)simulate::fly<dynamics::inertial_orbit_plane>(v, vls1::environment(), vls1::paper_pitch(), o);

@@ -11,6 +11,8 @@
 #include "lvtraj/simulate/fly.hpp"
 #include "lvtraj/vehicles/vls1.hpp"
 
+#include "expect_rejected.hpp"
+
 namespace {
 
 using namespace lvtraj;
@@ -18,17 +20,6 @@ namespace vls1 = vehicles::vls1;
 using first = dynamics::inertial_orbit_plane;
 using second = dynamics::planet_fixed;
 using reference = dynamics::cartesian;
-
-/// Expects `f()` to throw lvtraj::invalid_input whose parameter is `parameter`.
-template <class F>
-void expect_rejected(F&& f, const std::string& parameter) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception for " << parameter;
-  } catch (const invalid_input& e) {
-    EXPECT_EQ(e.parameter(), parameter) << e.what();
-  }
-}
 
 template <class F, class Vehicle>
 auto fly(const Vehicle& v, const simulate::options& o = {}, const earth::site& s = earth::alcantara()) {

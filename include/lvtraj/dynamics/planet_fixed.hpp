@@ -11,6 +11,7 @@
 ///
 /// Natural frame: local (up, east, north). The relative velocity is V (sin g, cos g cos z, cos g sin z) and the
 /// inertial velocity adds omega_E r cos(phi) towards east.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -99,7 +100,7 @@ struct planet_fixed {
     const Eigen::Vector3d& R = c.position;
     const double rr = R.norm();
     const double lam = std::atan2(R[1], R[0]);
-    const double phi = std::atan2(R[2], std::hypot(R[0], R[1]));  // asin(z / r) can be NaN by roundoff
+    const double phi = std::asin(std::clamp(R[2] / rr, -1.0, 1.0));  // |z / r| can exceed 1 by roundoff: NaN
     const double cl = std::cos(lam), sl = std::sin(lam), cp = std::cos(phi), sp = std::sin(phi);
     const Eigen::Vector3d U(cp * cl, cp * sl, sp), E(-sl, cl, 0.0), N(-sp * cl, -sp * sl, cp);
     const Eigen::Vector3d v_rel = c.velocity - Eigen::Vector3d(-e.rotation_rate() * R[1], e.rotation_rate() * R[0], 0.0);
@@ -109,7 +110,7 @@ struct planet_fixed {
     s[longitude] = std::remainder(lam - e.rotation_rate() * t, 2 * std::numbers::pi);
     s[latitude] = phi;
     s[speed] = VV;
-    s[flight_path] = VV > 0.0 ? std::atan2(up, std::hypot(east, north)) : std::numbers::pi / 2;  // asin(up / V) can be NaN
+    s[flight_path] = VV > 0.0 ? std::asin(std::clamp(up / VV, -1.0, 1.0)) : std::numbers::pi / 2;  // as phi
     s[heading] = std::atan2(north, east);
     s[mass] = c.mass;
   }
