@@ -11,6 +11,7 @@
 ///
 /// Natural frame: local (up, east, north). The relative velocity is V (sin g, cos g cos z, cos g sin z) and the
 /// inertial velocity adds omega_E r cos(phi) towards east.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -75,6 +76,12 @@ struct planet_fixed {
   [[nodiscard]] static auto radius(const V& s) {
     return s[r];
   }
+  /// Radial speed V sin gamma [m/s] (Eq. 15; the ground-impact test).
+  template <class V>
+  [[nodiscard]] static auto radial_speed(const V& s) {
+    using std::sin;
+    return s[speed] * sin(s[flight_path]);
+  }
 
   /// The local frame (up, east, north) as the columns of a matrix in inertial coordinates, at the inertial
   /// longitude xi + omega_E t (Eqs. 22-23).
@@ -106,7 +113,7 @@ struct planet_fixed {
     const Eigen::Vector3d& R = c.position;
     const double rr = R.norm();
     const double lam = std::atan2(R[1], R[0]);
-    const double phi = std::asin(R[2] / rr);
+    const double phi = std::asin(std::clamp(R[2] / rr, -1.0, 1.0));  // |z / r| can exceed 1 by roundoff: NaN
     const double cl = std::cos(lam), sl = std::sin(lam), cp = std::cos(phi), sp = std::sin(phi);
     const Eigen::Vector3d U(cp * cl, cp * sl, sp), E(-sl, cl, 0.0), N(-sp * cl, -sp * sl, cp);
     const Eigen::Vector3d v_rel = c.velocity - Eigen::Vector3d(-e.rotation_rate() * R[1], e.rotation_rate() * R[0], 0.0);
@@ -116,7 +123,7 @@ struct planet_fixed {
     s[longitude] = std::remainder(lam - e.rotation_rate() * t, 2 * std::numbers::pi);
     s[latitude] = phi;
     s[speed] = VV;
-    s[flight_path] = VV > 0.0 ? std::asin(up / VV) : std::numbers::pi / 2;
+    s[flight_path] = VV > 0.0 ? std::asin(std::clamp(up / VV, -1.0, 1.0)) : std::numbers::pi / 2;  // as phi
     s[heading] = std::atan2(north, east);
     s[mass] = c.mass;
   }
@@ -128,6 +135,12 @@ struct planet_fixed {
     const Eigen::Vector3d v_rel = c.velocity - Eigen::Vector3d(-e.rotation_rate() * R[1], e.rotation_rate() * R[0], 0.0);
     const Eigen::Vector3d up = R.normalized();
     return (v_rel - v_rel.dot(up) * up).norm() >= min_horizontal_speed;
+  }
+  /// True where a state met in flight is too close to the singularity to integrate on: horizontal relative speed
+  /// V cos gamma below `min_horizontal_speed` (the simulator passes half the take-over threshold).
+  template <class V>
+  [[nodiscard]] static bool singular(const V& s, double min_horizontal_speed) {
+    return !(s[speed] * std::abs(std::cos(s[flight_path])) >= min_horizontal_speed);
   }
 };
 
