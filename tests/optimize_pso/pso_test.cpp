@@ -245,6 +245,7 @@ TEST(ParticleSwarm, ImpossibleConstraintIsInfeasible) {
   using solver = particle_swarm<impossible_constraint>;
   solver::options o;
   o.max_iterations = 200;
+  o.stagnation_iterations = 0;  // only the iteration limit ends the run
   const auto s = solver(o).solve(impossible_constraint{});
   EXPECT_EQ(s.status, solver::status::infeasible);
   EXPECT_FALSE(s.feasible);
@@ -252,6 +253,35 @@ TEST(ParticleSwarm, ImpossibleConstraintIsInfeasible) {
   // Deb's rules minimise the violation when nothing is feasible: viol = x^2 + 1 -> 1 at x = 0.
   EXPECT_NEAR(s.violation, 1.0, 1e-9);
   EXPECT_NEAR(s.x[0], 0.0, 1e-4);
+}
+
+// Issue 10, defect 8: stagnation used to be counted only after the epsilon schedule (T_c = 0.2 max_iterations),
+// so max_iterations = 1e9 ran 2e8 iterations before the first count. Now every run whose swarm settles ends
+// by stagnation, with a status that says whether it found a feasible point.
+TEST(ParticleSwarm, HugeIterationBudgetEndsByStagnationWhenNothingIsFeasible) {
+  using solver = particle_swarm<impossible_constraint>;
+  solver::options o;
+  o.max_iterations = 1'000'000'000;
+  const auto s = solver(o).solve(impossible_constraint{});
+  EXPECT_EQ(s.status, solver::status::stagnated_infeasible);
+  EXPECT_FALSE(s.feasible);
+  // The schedule is capped at T_c = epsilon_max_iterations = 1000, then 100 stagnant iterations (measured: 1100);
+  // 5000 leaves room for a later improvement and is 4e4 times fewer than the 2e8 before the old first count.
+  EXPECT_LT(s.iterations, 5000);
+  EXPECT_NEAR(s.violation, 1.0, 1e-9);  // viol = x^2 + 1 -> 1 at x = 0, as above
+}
+
+TEST(ParticleSwarm, HugeIterationBudgetEndsByStagnationWithAFeasiblePoint) {
+  using solver = particle_swarm<circle_line>;
+  for (const std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
+    solver::options o;
+    o.seed = seed;
+    o.max_iterations = 1'000'000'000;
+    const auto s = solver(o).solve(circle_line{});
+    EXPECT_LT(s.iterations, 5000) << seed;  // measured 1154-1234 (T_c = 1000 + stagnation); the old count began at 2e8
+    EXPECT_EQ(s.status, s.feasible ? solver::status::converged : solver::status::stagnated_infeasible) << seed;
+    EXPECT_NEAR(s.f, 0.5, 5e-4) << seed;  // as in EqualityConstrainedFeasibilityRules: the schedule still works
+  }
 }
 
 TEST(ParticleSwarm, DegenerateBoundFixesVariable) {
@@ -359,6 +389,9 @@ TEST(ParticleSwarm, RejectsBadInput) {
   o = good;
   o.function_tolerance = -1.0;
   expect_invalid<solver>(o, box{}, "function_tolerance");
+  o = good;
+  o.epsilon_max_iterations = -1;
+  expect_invalid<solver>(o, box{}, "epsilon_max_iterations");
 
   particle_swarm<circle_line>::options oc;
   oc.c_scale[0] = 0.0;

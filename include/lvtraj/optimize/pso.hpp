@@ -47,8 +47,9 @@
 ///     elites", CEC 2006: a point a is better than b if both have viol <= eps (or equal viol) and f_a < f_b,
 ///     otherwise if viol_a < viol_b (Takahama & Sakai 2006, epsilon-level comparison). eps starts at the violation
 ///     of the 20%-best initial point and decreases as eps_k = eps_0 (1 - k/T_c)^cp (Takahama & Sakai 2006) to
-///     constraint_tolerance at iteration T_c = epsilon_fraction * max_iterations, cp = epsilon_exponent
-///     (defaults 0.2 and 5). Equality constraints make the feasible set thin; starting with a wide eps lets the
+///     constraint_tolerance at iteration T_c = min(epsilon_fraction * max_iterations, epsilon_max_iterations),
+///     cp = epsilon_exponent (defaults 0.2, 1000 and 5). Stagnation is counted from T_c on, and a stagnant run
+///     ends feasible (converged) or not (stagnated_infeasible), so every run ends. Equality constraints make the feasible set thin; starting with a wide eps lets the
 ///     swarm approach it from the side of low f (without it, on x^2 + y^2 s.t. x + y = 1 the swarm keeps the first
 ///     feasible point it meets, often a box corner). epsilon_fraction = 0 gives plain Deb rules with tolerance.
 ///     The default tolerance 1e-6 (on normalised residuals) suits PSO's use as a global first stage.
@@ -203,12 +204,14 @@ class particle_swarm {
 
   /// Why `solve` stopped.
   enum class status {
-    converged,          ///< best did not improve by more than function_tolerance for stagnation_iterations
-                        ///< iterations, and it is feasible.
-    iteration_limit,    ///< max_iterations reached; best is feasible.
-    infeasible,         ///< stopped (iteration limit) with an infeasible best: no feasible point found (with
-                        ///< exact_penalty: the best point under phi is not within constraint_tolerance).
-    evaluation_failed   ///< every evaluation failed (see max_failed_iterations).
+    converged,             ///< neither best improved by more than function_tolerance for stagnation_iterations
+                           ///< iterations, and the best is feasible.
+    iteration_limit,       ///< max_iterations reached; best is feasible.
+    infeasible,            ///< max_iterations reached with an infeasible best: no feasible point found (with
+                           ///< exact_penalty: the best point under phi is not within constraint_tolerance).
+    stagnated_infeasible,  ///< as converged (stagnation), but the best is infeasible: the swarm settled without
+                           ///< finding a feasible point (e.g. the constraints cannot be met in the box).
+    evaluation_failed      ///< every evaluation failed (see max_failed_iterations).
   };
 
   /// Solver settings. Defaults: SPSO-2011 (Clerc 2012).
@@ -226,8 +229,9 @@ class particle_swarm {
     double velocity_clamp = 1.0;
 
     int max_iterations = 1000;       ///< >= 1; one iteration moves and evaluates the whole swarm.
-    /// Stop (converged) after this many consecutive iterations in which neither the reported best nor the swarm's
-    /// best improved; 0 = off. Counted only once the epsilon schedule is over.
+    /// Stop (converged, or stagnated_infeasible) after this many consecutive iterations in which neither the
+    /// reported best nor the swarm's best improved; 0 = off (then only max_iterations ends the run). Counted once
+    /// the epsilon schedule is over, i.e. after at most epsilon_max_iterations iterations.
     int stagnation_iterations = 100;
     /// An iteration improves a best if f decreases by more than function_tolerance * (1 + |f|) (or viol does, or
     /// it becomes feasible). >= 0.
@@ -238,6 +242,9 @@ class particle_swarm {
     double constraint_tolerance = 1e-6;          ///< feasible iff max_i |c_i| / c_scale_i <= this; >= 0.
     vector_c c_scale = vector_c::Ones();         ///< residual normalisation, each > 0.
     double epsilon_fraction = 0.2;               ///< T_c / max_iterations, in [0, 1] (Takahama & Sakai 2006).
+    /// T_c is at most this, >= 0: Takahama & Sakai 2006 use T_c = 1000 whatever the budget. Without a cap, a huge
+    /// max_iterations (1e9) made a schedule of 2e8 iterations that eps crawled through, stagnation uncounted.
+    int epsilon_max_iterations = 1000;
     double epsilon_exponent = 5.0;               ///< cp, >= 0 (Takahama & Sakai 2006).
     double penalty_weight = 10.0;                ///< exact_penalty only; > 0 (see the file comment).
 
@@ -275,6 +282,7 @@ class particle_swarm {
       case status::converged: return "converged";
       case status::iteration_limit: return "iteration_limit";
       case status::infeasible: return "infeasible";
+      case status::stagnated_infeasible: return "stagnated_infeasible";
       case status::evaluation_failed: return "evaluation_failed";
     }
     return "unknown";
@@ -322,6 +330,7 @@ class particle_swarm {
     if (o.informants < 1) throw invalid_input("informants", o.informants, ">= 1");
     if (o.stagnation_iterations < 0) throw invalid_input("stagnation_iterations", o.stagnation_iterations, ">= 0");
     if (o.max_failed_iterations < 0) throw invalid_input("max_failed_iterations", o.max_failed_iterations, ">= 0");
+    if (o.epsilon_max_iterations < 0) throw invalid_input("epsilon_max_iterations", o.epsilon_max_iterations, ">= 0");
     check::non_negative("w", o.w);
     check::non_negative("c1", o.c1);
     check::non_negative("c2", o.c2);
@@ -575,7 +584,9 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
   // Takahama & Sakai 2006: eps_0 = viol of the theta-th best initial point, theta = 0.2 S (successful points only).
   const bool use_eps = num_constraints > 0 && o.constraints == constraint_handling::feasibility_rules &&
                        o.epsilon_fraction > 0.0;
-  const int t_c = use_eps ? static_cast<int>(std::ceil(o.epsilon_fraction * o.max_iterations)) : 0;
+  const int t_c = use_eps ? std::min(o.epsilon_max_iterations,
+                                     static_cast<int>(std::ceil(o.epsilon_fraction * o.max_iterations)))
+                          : 0;
   double eps0 = tol;
   if (use_eps) {
     std::size_t m = 0;
@@ -603,7 +614,8 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
     out.violation = best.viol;
     out.feasible = successes > 0 && best.viol <= tol;
     if (successes == 0) out.status = status::evaluation_failed;
-    else if (!out.feasible && s != status::evaluation_failed) out.status = status::infeasible;
+    else if (!out.feasible && s == status::converged) out.status = status::stagnated_infeasible;
+    else if (!out.feasible && s == status::iteration_limit) out.status = status::infeasible;
     return out;
   };
 
@@ -637,11 +649,11 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
       continue;
     }
     // Stagnation: neither the reported best nor the swarm's best (which may still be approaching a thin feasible
-    // set while the reported best is an isolated feasible point) improved; counted once eps = tolerance (k > T_c).
+    // set while the reported best is an isolated feasible point) improved; counted once eps = tolerance (k > T_c):
+    // a swarm settled inside a still-wide eps band is only waiting for the band to reach it. T_c is bounded by
+    // epsilon_max_iterations, so every run ends by stagnation within a bounded number of iterations.
     stagnant = (k <= t_c || improved(best, before, tol) || swarm_improved) ? 0 : stagnant + 1;
-    if (o.stagnation_iterations > 0 && stagnant >= o.stagnation_iterations && best.viol <= tol) {
-      return finish(status::converged);
-    }
+    if (o.stagnation_iterations > 0 && stagnant >= o.stagnation_iterations) return finish(status::converged);
   }
   return finish(status::iteration_limit);
 }
