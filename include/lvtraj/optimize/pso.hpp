@@ -275,6 +275,9 @@ class particle_swarm {
     int iterations = 0;                                          ///< swarm updates performed
     long long evaluations = 0;                                   ///< calls to evaluate
     long long failed_evaluations = 0;                            ///< of which failed
+    /// The final swarm's personal bests, best first (Deb's rules at constraint_tolerance, or phi; ties to the
+    /// lower particle index); failed particles last. Starting points for a multi-start local solver.
+    std::vector<vector_x> personal_bests;
   };
 
   [[nodiscard]] static const char* to_string(status s) noexcept {
@@ -610,6 +613,12 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
 
   const auto finish = [&](status s) {
     out.status = s;
+    for (int i = 0; i < S; ++i) nb[static_cast<std::size_t>(i)] = i;  // nb is free now: reused as the order
+    std::stable_sort(nb.begin(), nb.end(), [&](int a, int b) {
+      return better(swarm[static_cast<std::size_t>(a)].best, swarm[static_cast<std::size_t>(b)].best, tol);
+    });
+    out.personal_bests.reserve(uS);
+    for (const int i : nb) out.personal_bests.push_back(swarm[static_cast<std::size_t>(i)].p);
     out.f = best.f;
     out.violation = best.viol;
     out.feasible = successes > 0 && best.viol <= tol;
