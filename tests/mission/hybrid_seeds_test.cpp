@@ -5,11 +5,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cmath>
 #include <string>
+#include <utility>
 
-#include "lvtraj/mission/hybrid.hpp"
-#include "lvtraj/mission/max_payload.hpp"
-#include "lvtraj/vehicles/vls_alfa.hpp"
+#include "direct_then_hybrid.hpp"
 
 namespace {
 
@@ -17,7 +17,6 @@ using namespace lvtraj;
 namespace vls1 = vehicles::vls1;
 namespace alfa = vehicles::vls_alfa;
 using first = dynamics::inertial_orbit_plane;
-using units::deg;
 
 constexpr int seeds = 20;  // 40 hybrid runs, about 15 s of CPU on 2 threads
 
@@ -33,21 +32,14 @@ struct spread {
 template <std::size_t CoastIndex, class Vehicle>
 void expect_same_optimum_from_every_seed(const std::string& name, Vehicle v, std::size_t coast_phase, double payload_guess,
                                          double coast_guess) {
-  using problem = mission::max_payload_problem<first, Vehicle, atmosphere::us76, CoastIndex>;
-  const problem direct_problem(std::move(v), vls1::environment(), {500e3}, vls1::vertical_rise);
-  typename problem::variables x0;
-  x0 << payload_guess, coast_guess, 72.57 * deg, 31.47 * deg, -0.08 * deg;
-  const auto direct = mission::maximise_payload(direct_problem, x0);
-  ASSERT_TRUE(direct.converged()) << name;
-  const Vehicle at = direct_problem.vehicle_at(direct.x);
-  const mission::hybrid_setup<Vehicle, atmosphere::us76> setup{
-      at, direct_problem.environment(), direct_problem.target(), direct_problem.pitch_at(at, direct.x), coast_phase, {}};
+  const test::direct_then_hybrid<Vehicle, CoastIndex> d(std::move(v), coast_phase, payload_guess, coast_guess);
+  ASSERT_TRUE(d.direct.converged()) << name;
   spread margin, zero_margin, depletion, modes;
   for (int seed = 1; seed <= seeds; ++seed) {
     mission::hybrid_options o;
     o.threads = 2;
     o.seed = static_cast<std::uint64_t>(seed);
-    const auto h = mission::hybrid_method<first, CoastIndex>(setup, o);
+    const auto h = mission::hybrid_method<first, CoastIndex>(d.setup, o);
     EXPECT_TRUE(h.converged()) << name << " seed " << seed << ": " << h.mode_i.message() << " / " << h.mode_ii.message();
     margin.add(h.margin);
     zero_margin.add(h.payload_zero_margin);
@@ -64,7 +56,7 @@ void expect_same_optimum_from_every_seed(const std::string& name, Vehicle v, std
   EXPECT_LT(depletion.width(), 0.01) << name;
   EXPECT_LT(std::max(std::abs(modes.lo), std::abs(modes.hi)), 0.01) << name;
   // The hybrid method is at least as good as the direct one (the vacuum law is optimal in vacuum).
-  EXPECT_GE(depletion.lo, direct.payload) << name;
+  EXPECT_GE(depletion.lo, d.direct.payload) << name;
 }
 
 TEST(HybridSeeds, Vls1ReachesTheSameOptimumFromEverySeed) {

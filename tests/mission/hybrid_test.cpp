@@ -3,9 +3,7 @@
 #include <array>
 #include <cmath>
 
-#include "lvtraj/mission/hybrid.hpp"
-#include "lvtraj/mission/max_payload.hpp"
-#include "lvtraj/vehicles/vls_alfa.hpp"
+#include "direct_then_hybrid.hpp"
 
 namespace {
 
@@ -13,27 +11,8 @@ using namespace lvtraj;
 namespace vls1 = vehicles::vls1;
 namespace alfa = vehicles::vls_alfa;
 using first = dynamics::inertial_orbit_plane;
-using units::deg;
 
-template <class Vehicle, std::size_t CoastIndex>
-struct direct_then_hybrid {
-  using problem = mission::max_payload_problem<first, Vehicle, atmosphere::us76, CoastIndex>;
-  problem direct_problem;
-  mission::payload_result<problem> direct;
-  mission::hybrid_setup<Vehicle, atmosphere::us76> setup;
-
-  direct_then_hybrid(Vehicle v, std::size_t coast_phase, double payload_guess, double coast_guess)
-      : direct_problem(std::move(v), vls1::environment(), {500e3}, vls1::vertical_rise),
-        direct(mission::maximise_payload(direct_problem, start(payload_guess, coast_guess))),
-        setup{direct_problem.vehicle_at(direct.x), direct_problem.environment(), direct_problem.target(),
-              direct_problem.pitch_at(direct_problem.vehicle_at(direct.x), direct.x), coast_phase, {}} {}
-
-  static typename problem::variables start(double payload, double coast) {
-    typename problem::variables x;
-    x << payload, coast, 72.57 * deg, 31.47 * deg, -0.08 * deg;
-    return x;
-  }
-};
+using test::direct_then_hybrid;
 
 void expect_injected(const std::array<double, 3>& r) {
   EXPECT_LT(std::abs(r[0]), 10.0);  // the 10 m and 0.01 m/s
