@@ -87,7 +87,7 @@
 ///
 /// ## Memory
 /// Every particle's x, v, personal best (fixed-size Eigen vectors) and the topology live in std::vectors sized once
-/// at the start of `solve`; an iteration allocates nothing.
+/// at the start of `solve`; an iteration allocates nothing (summary::personal_bests is filled once, at the end).
 #include <lvtraj/core/error.hpp>
 #include <lvtraj/optimize/concepts.hpp>
 #include <lvtraj/optimize/detail/thread_pool.hpp>
