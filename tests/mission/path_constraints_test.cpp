@@ -86,12 +86,13 @@ const problem<polynomial>& polynomial_problem() {
   static const problem<polynomial> p(vls1::make(), vls1::environment(), polynomial_controls(), {500e3});
   return p;
 }
+double polynomial_wall_s = 0.0;  // the solve's wall time, for the printout
 /// The direct method's optimum (the README's 271.55 kg), from the paper's parameters.
 const auto& polynomial_optimum() {
   static const auto s = [] {
     problem<polynomial>::variables x0;
     x0 << 270.5, 347.71, 72.57 * deg, 31.47 * deg, -0.08 * deg;
-    return mission::solve(polynomial_problem(), x0);
+    return timed_solve(polynomial_problem(), x0, polynomial_wall_s);
   }();
   return s;
 }
@@ -102,7 +103,7 @@ TEST(MaximumQ, ThePolynomialPitchCannotHoldEightyPercent) {
   ASSERT_TRUE(s0.converged()) << s0.summary.message();
   EXPECT_NEAR(-s0.f, 271.55, 0.005);  // the README's figure, to its printed digits
   const auto pk = peaks_of(p, s0.x, p.flight_options());
-  print("polynomial, no limit", s0, pk, 0.0);
+  print("polynomial, no limit", s0, pk, polynomial_wall_s);
   // Measured 71 775 Pa at 44.3 s, 11.0 km. The optimum's x is converged to ~1e-4 of its scales, which moves the
   // peak by far less than 0.1 %.
   EXPECT_NEAR(pk.dynamic_pressure.value, 71775.0, 72.0);
