@@ -1,0 +1,114 @@
+#pragma once
+/// \file A demonstration two-stage vehicle with strap-on boosters, some lit at lift-off and some air-lit, flying
+/// from Kourou to a geostationary transfer orbit (issue 9's benchmark). Not a real vehicle: plausible numbers in
+/// the class of a Delta II 7925 scaled up (a kerosene core with solid strap-ons, a high-energy upper stage).
+///
+///  - core stage (liquid): 120 t of propellant, 9 t dry, Isp 265 s at sea level / 310 s in vacuum, 260 s burn;
+///  - four ground-lit strap-ons together: 68 t, 10 t dry, Isp 245 / 274 s, 65 s, lit at lift-off;
+///  - two air-lit strap-ons together: 34 t, 5 t dry, Isp 250 / 280 s (longer nozzles), 65 s, lit 66 s after
+///    lift-off (just after the ground-lit ones burn out and are jettisoned);
+///  - upper stage (cryogenic): 20 t, 2.5 t dry, Isp 450 s in vacuum, 500 s burn (178 kN);
+///  - payload 3 t.
+/// Lift-off mass 271.5 t, lift-off thrust 3.7 MN (thrust-to-weight 1.39). The strap-ons are modelled with the
+/// liquid_stage type, as Ariane 5's (vehicles/ariane5.hpp): a parallel group's members share one aero model, and a
+/// solid motor differs only in not being restartable, which a parallel member never is.
+/// Drag areas C_D S [m^2]: 14 with the ground-lit strap-ons, 11 with the air-lit pair, 5 for the core alone.
+#include <array>
+#include <numbers>
+#include <span>
+
+#include "lvtraj/atmosphere/us76.hpp"
+#include "lvtraj/control/angle_table.hpp"
+#include "lvtraj/dynamics/environment.hpp"
+#include "lvtraj/mission/problem.hpp"
+#include "lvtraj/vehicle/vehicle.hpp"
+
+namespace lvtraj::vehicles::gto_demo {
+
+/// Rows: propellant [kg], dry [kg], vacuum Isp [s], burn time [s], C_D S [m^2], sea-level Isp [s].
+inline constexpr vehicle::table_row core{120000, 9000, 310.0, 260.0, 5.0, 265.0};
+inline constexpr vehicle::table_row ground_lit{68000, 10000, 274.0, 65.0, 14.0, 245.0};
+inline constexpr vehicle::table_row air_lit{34000, 5000, 280.0, 65.0, 11.0, 250.0};
+inline constexpr vehicle::table_row upper{20000, 2500, 450.0, 500.0, 0.0};
+inline constexpr double air_lit_ignition = 66.0;  ///< [s] after lift-off
+inline constexpr double payload = 3000.0;         ///< [kg]
+
+/// The transfer orbit: 250 x 35786 km, 6 deg (Ariane 5's standard GTO from Kourou).
+inline constexpr double perigee_altitude = 250e3;   ///< [m]
+inline constexpr double apogee_altitude = 35786e3;  ///< [m] geostationary altitude
+
+using group = vehicle::parallel<vehicle::liquid_stage, vehicle::liquid_stage, vehicle::liquid_stage>;
+using type = vehicle::launch_vehicle<group, vehicle::burn<vehicle::liquid_stage>>;
+inline constexpr std::size_t upper_index = 1;  ///< the upper stage's element
+
+/// The vehicle with the given payload [kg].
+[[nodiscard]] inline type make(double payload_kg = payload) {
+  using vehicle::make_stage;
+  return vehicle::make_vehicle(payload_kg,
+                               group{{make_stage<propulsion::liquid_engine>(core, "gto_demo.core"),
+                                      make_stage<propulsion::liquid_engine>(ground_lit, "gto_demo.ground_lit"),
+                                      make_stage<propulsion::liquid_engine>(air_lit, "gto_demo.air_lit")},
+                                     {0.0, 0.0, air_lit_ignition}},
+                               vehicle::burn<vehicle::liquid_stage>{make_stage<propulsion::liquid_engine>(upper, "gto_demo.upper")});
+}
+
+/// Launch from Kourou into the US76 atmosphere, on the WGS-84 sphere.
+[[nodiscard]] inline dynamics::environment<atmosphere::us76> environment() {
+  return {earth::spherical(), atmosphere::us76{}, earth::kourou()};
+}
+
+// --- the benchmark mission: all five elements of the transfer orbit, fixed payload, maximum final mass ----------
+
+/// Steering: a pitch-and-yaw table (control::angle_table) with nodes at the strap-ons' events, the core's burnout
+/// and the upper stage's burnout, after a vertical rise.
+inline constexpr std::size_t nodes = 5;
+inline constexpr std::array<double, nodes> node_times{20.0, 66.0, 131.0, 260.0, 760.0};  ///< [s]
+inline constexpr double vertical_rise = 8.0;  ///< [s]
+
+/// Builds the table from its decision variables (pitch then yaw node values, degrees).
+struct table_from_parameters {
+  [[nodiscard]] control::angle_table<nodes> operator()(std::span<const double> x) const {
+    return control::angle_table<nodes>::from_parameters(node_times, x, vertical_rise);
+  }
+};
+using steering = mission::law_program<control::angle_table<nodes>, table_from_parameters>;
+/// x = [launch delay (s), pitch nodes (deg), yaw nodes (deg), upper stage's cut-off (s)]
+using controls = mission::controls<mission::launch_delay_variable, steering, mission::final_burn_variable<upper_index>>;
+using problem = mission::trajectory_problem<dynamics::inertial_orbit_plane, type, atmosphere::us76, controls,
+                                            mission::keplerian_orbit, mission::maximum_final_mass>;
+
+/// [deg] the benchmark's RAAN (true-equator frame, Greenwich at 0 at the nominal lift-off) and argument of perigee.
+/// The crude start's orbit has RAAN 217.3 deg; 130 deg puts the perigee close to where a direct ascent injects
+/// (no coast needed: the injection's true anomaly is ~7 deg).
+inline constexpr double target_raan_deg = 200.0;
+inline constexpr double target_arg_perigee_deg = 130.0;
+
+/// The target: 250 x 35786 km, i = 6 deg, with the given RAAN (true-equator frame at the nominal lift-off, Greenwich
+/// at 0) and argument of perigee [deg].
+[[nodiscard]] inline mission::keplerian_orbit transfer_orbit(double raan_deg, double arg_perigee_deg) {
+  return mission::keplerian_orbit::from_altitudes(perigee_altitude, apogee_altitude, 6.0 * units::deg,
+                                                  raan_deg * units::deg, arg_perigee_deg * units::deg);
+}
+
+/// The mission problem to `target` with a 3 t payload; pitch nodes in [-20, 90] deg, yaw nodes in [-20, 20] deg,
+/// the launch delay within half a day, the upper stage cut off no earlier than 70 % of its burn.
+[[nodiscard]] inline problem make_problem(const mission::keplerian_orbit& target) {
+  constexpr double p_lo = -20, p_hi = 90, y_lo = -20, y_hi = 20;
+  const steering table{table_from_parameters{},
+                       {p_lo, p_lo, p_lo, p_lo, p_lo, y_lo, y_lo, y_lo, y_lo, y_lo},
+                       {p_hi, p_hi, p_hi, p_hi, p_hi, y_hi, y_hi, y_hi, y_hi, y_hi},
+                       {1, 1, 1, 1, 1, 1, 1, 1, 1, 1}};  // deg
+  return problem(make(), environment(), controls({}, table, {0.7}), target, mission::maximum_final_mass{100.0});
+}
+
+/// The crude start: launch at the nominal epoch, pitch falling on a straight line from 90 deg at lift-off to
+/// `final_pitch_deg` at the last node, no yaw, the upper stage burnt to depletion.
+[[nodiscard]] inline problem::variables crude_start(const problem& p, double final_pitch_deg = 0.0) {
+  problem::variables x = problem::variables::Zero();
+  for (std::size_t k = 0; k < nodes; ++k)
+    x[1 + static_cast<int>(k)] = 90.0 + (final_pitch_deg - 90.0) * node_times[k] / node_times.back();
+  x[problem::num_variables - 1] = p.upper_bounds()[problem::num_variables - 1];
+  return x;
+}
+
+}  // namespace lvtraj::vehicles::gto_demo

@@ -1,0 +1,51 @@
+// Issue 9's benchmark mission: a two-stage vehicle with ground-lit and air-lit strap-ons (vehicles/gto_demo.hpp)
+// from Kourou to a 250 x 35786 km, 6 deg transfer orbit with all five elements given, maximum final mass with a
+// fixed payload, optimised from a crude start (straight-line pitch, no yaw, upper stage burnt to depletion).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "lvtraj/mission/solve.hpp"
+#include "lvtraj/vehicles/gto_demo.hpp"
+
+namespace {
+
+using namespace lvtraj;
+namespace gto = vehicles::gto_demo;
+using units::deg;
+
+TEST(GtoDemo, AllFiveElementsFromACrudeStart) {
+  const auto target = gto::transfer_orbit(gto::target_raan_deg, gto::target_arg_perigee_deg);
+  const auto p = gto::make_problem(target);
+  const auto x0 = gto::crude_start(p);
+  {
+    // The crude start is far off: a lofted flight, at the site's latitude as inclination (no yaw).
+    const auto plan = p.plan_at(x0);
+    const auto f = p.fly(*plan);
+    ASSERT_TRUE(f.ok());
+    EXPECT_LT(p.injected_orbit(*plan, f).apogee_altitude, 10000e3);
+  }
+  const auto s = mission::solve(p, x0);
+  ASSERT_TRUE(s.converged()) << s.summary.message();
+  // The solver's constraint tolerance is 1e-5 of the 10 m/s scale (1e-4 m/s per residual); 1e-3 m/s leaves a
+  // factor of ten for the scaled norm versus each component.
+  for (const double r : s.residuals) EXPECT_LT(std::abs(r), 1e-3);
+  const auto& e = s.injected;
+  // 1e-3 m/s of angular momentum / eccentricity residual is ~ 1 m of perigee and ~ 30 m of apogee radius and
+  // ~1e-7 rad of the angles: the issue's 1 km and 0.01 deg are far looser than what the residuals allow.
+  EXPECT_NEAR(e.perigee_altitude, gto::perigee_altitude, 1e3);
+  EXPECT_NEAR(e.apogee_altitude, gto::apogee_altitude, 1e3);
+  EXPECT_NEAR(e.inclination / deg, 6.0, 0.01);
+  EXPECT_NEAR(std::remainder(e.raan - target.raan, 2 * std::numbers::pi) / deg, 0.0, 0.01);
+  EXPECT_NEAR(std::remainder(e.arg_perigee - target.arg_perigee, 2 * std::numbers::pi) / deg, 0.0, 0.01);
+  const double margin = mission::final_burn_variable<gto::upper_index>::margin(p.vehicle_at(s.x));
+  EXPECT_GE(margin, 0.0);
+  std::printf("%s\ninjected %.3f x %.3f km, i %.4f deg, RAAN %.4f deg, argp %.4f deg, true anomaly %.3f deg; "
+              "launch delay %.1f s, margin %.1f kg\n",
+              s.summary.message().c_str(), e.perigee_altitude / 1e3, e.apogee_altitude / 1e3, e.inclination / deg,
+              e.raan / deg, e.arg_perigee / deg, e.true_anomaly / deg, s.x[0], margin);
+}
+
+}  // namespace
