@@ -92,17 +92,24 @@ inline constexpr double target_arg_perigee_deg = 130.0;
 
 /// The mission problem to `target` with a 3 t payload; pitch nodes in [-20, 90] deg, yaw nodes in [-20, 20] deg,
 /// the launch delay within half a day, the upper stage cut off no earlier than 70 % of its burn.
+/// \param target the transfer orbit (e.g. transfer_orbit(target_raan_deg, target_arg_perigee_deg))
+/// \returns the problem, flown in the inertial orbit-plane formulation at the default rtol 1e-10
 [[nodiscard]] inline problem make_problem(const mission::keplerian_orbit& target) {
   constexpr double p_lo = -20, p_hi = 90, y_lo = -20, y_hi = 20;
   const steering table{table_from_parameters{},
                        {p_lo, p_lo, p_lo, p_lo, p_lo, y_lo, y_lo, y_lo, y_lo, y_lo},
                        {p_hi, p_hi, p_hi, p_hi, p_hi, y_hi, y_hi, y_hi, y_hi, y_hi},
-                       {1, 1, 1, 1, 1, 1, 1, 1, 1, 1}};  // deg
+                       {10, 10, 10, 10, 10, 1, 1, 1, 1, 1}};  // deg: how far the nodes move from the crude start
+  // (pitch by tens of degrees, yaw by a few). Measured from the crude start: 35 iterations with these sizes,
+  // 156 with 1 deg for every node (same optimum).
   return problem(make(), environment(), controls({}, table, {0.7}), target, mission::maximum_final_mass{100.0});
 }
 
 /// The crude start: launch at the nominal epoch, pitch falling on a straight line from 90 deg at lift-off to
 /// `final_pitch_deg` at the last node, no yaw, the upper stage burnt to depletion.
+/// \param p the problem (for the upper stage's full burn time)
+/// \param final_pitch_deg the straight line's pitch at the last node
+/// \returns the decision vector (launch delay, pitch and yaw nodes, cut-off)
 [[nodiscard]] inline problem::variables crude_start(const problem& p, double final_pitch_deg = 0.0) {
   problem::variables x = problem::variables::Zero();
   for (std::size_t k = 0; k < nodes; ++k)
