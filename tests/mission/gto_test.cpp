@@ -40,6 +40,17 @@ TEST(GtoDemo, AllFiveElementsFromACrudeStart) {
   EXPECT_NEAR(e.inclination / deg, 6.0, 0.01);
   EXPECT_NEAR(std::remainder(e.raan - target.raan, 2 * std::numbers::pi) / deg, 0.0, 0.01);
   EXPECT_NEAR(std::remainder(e.arg_perigee - target.arg_perigee, 2 * std::numbers::pi) / deg, 0.0, 0.01);
+  {
+    // The staging as designed: the air-lit pair ignites at 66 s and the upper stage is cut off (not depleted).
+    const auto f = p.fly(*p.plan_at(s.x));
+    int air_lit_ignitions = 0;
+    for (const auto& ev : f.events())
+      if (ev.kind == vehicle::event_kind::ignition && ev.element == 0 && ev.member == 2 &&
+          std::abs(ev.t - gto::air_lit_ignition) < 1e-9)  // a sum of sub-phase durations: roundoff
+        ++air_lit_ignitions;
+    EXPECT_EQ(air_lit_ignitions, 1);
+    EXPECT_EQ(f.events()[f.events().size() - 2].kind, vehicle::event_kind::cutoff);
+  }
   const double margin = mission::final_burn_variable<gto::upper_index>::margin(p.vehicle_at(s.x));
   EXPECT_GE(margin, 0.0);
   std::printf("%s\ninjected %.3f x %.3f km, i %.4f deg, RAAN %.4f deg, argp %.4f deg, true anomaly %.3f deg; "
