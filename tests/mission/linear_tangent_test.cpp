@@ -232,7 +232,7 @@ double interpolation_offset(const control::linear_tangent& law, double t, double
 // directions in which the objective is flat (measured: within 0.015 deg of the offset). 0.1 deg (issue 9) is 3.6 x
 // the largest measured difference and far below what a wrong law shows: the guess, a linear ramp, is 10 deg off.
 // The offset grows like (sweep of tan(beta) / (N - 1))^2: the same test to 100 km (pitch 72 -> -35 deg) puts it,
-// and the measured nodes, at 0.125 deg with 20 nodes (0.054 deg with 30), so the bound needs a moderate sweep.
+// and the measured nodes, at 0.125 deg with 20 nodes (predicted 0.054 deg with 30), so the bound needs a moderate sweep.
 TEST(LinearTangent, TableNodesLieOnTheLinearTangentLaw) {
   const auto& lt = tangent_optimum();
   const auto& tab = table_optimum();
