@@ -1,0 +1,275 @@
+// Launch geometry on VLS-1 (reading b, Alcantara, latitude -2.37 deg) to 500 km circular orbits (issue 9, sections
+// 2-3 and "Acceptance"): any inclination from the site latitude to retrograde by yaw steering, the launch azimuth of
+// an in-plane steering family against the rotating-Earth launch-azimuth formula, the gain of full yaw steering over
+// it, a flight's own orbit recovered as a full-element target, and an inclination below the site latitude.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lvtraj/control/angle_table.hpp"
+#include "lvtraj/earth/sidereal.hpp"
+#include "lvtraj/mission/max_payload.hpp"
+#include "lvtraj/vehicles/vls1.hpp"
+
+namespace {
+
+using namespace lvtraj;
+namespace vls1 = vehicles::vls1;
+using units::deg;
+using first = dynamics::inertial_orbit_plane;
+constexpr double altitude = 500e3;  // [m] the targets' circular altitude
+
+// ---------------------------------------------------------------------------------------------------------------
+// Launch-azimuth geometry (Vallado, Fundamentals of Astrodynamics and Applications, 4th ed., Sec. 6.4, "launch
+// windows", Eq. 6-41 and the velocity triangle after it; also Curtis, Orbital Mechanics for Engineering Students,
+// Sec. 4.7): the inertial azimuth of a plane of inclination i through latitude phi, sin(Az_i) = cos(i) / cos(phi);
+// the azimuth relative to the rotating Earth, tan(Az_rot) = (v sin(Az_i) - v_eq cos(phi)) / (v cos(Az_i)), with v
+// the injection speed and v_eq = omega_E R_e the equator's speed. The northbound (ascending-node) branch.
+double inertial_azimuth(double inclination, double latitude) { return std::asin(std::cos(inclination) / std::cos(latitude)); }
+double rotating_earth_azimuth(double inclination, double latitude, double v_orbit, double v_eq) {
+  const double az = inertial_azimuth(inclination, latitude);
+  return std::atan2(v_orbit * std::sin(az) - v_eq * std::cos(latitude), v_orbit * std::cos(az));
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Steering about one inertial plane: the plane through the Earth's centre and the pad (at lift-off) with heading
+// `azimuth` there. The pitch above the plane's local horizontal follows a table (vertical up to t_v, then linear to
+// the nodes, as control::angle_table); with Yaw, a yaw table turns the thrust out of that fixed plane (unlike
+// angle_table's yaw, which is out of the instantaneous orbit plane). Without Yaw, the in-plane family: the thrust
+// stays in the plane and the azimuth, the launch azimuth, is its one out-of-plane parameter.
+// Parameters: N pitch nodes [deg], with Yaw N yaw nodes [deg], then the azimuth [deg, from north towards east].
+template <std::size_t N, bool Yaw>
+struct inertial_plane_table {
+  static constexpr int extra_states = 0;
+  static constexpr bool needs_inertial_state = true;
+  static constexpr std::size_t yaw_count = Yaw ? N : 0;
+  static constexpr std::size_t parameter_count = N + yaw_count + 1;
+  std::array<double, N> time{};   ///< [s] since lift-off
+  std::array<double, N> pitch{};  ///< [rad]
+  std::array<double, N> yaw{};    ///< [rad] (zero without Yaw)
+  double azimuth = 0.0;           ///< [rad]
+  double vertical_rise = 0.0;     ///< [s]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< the plane's unit normal (inertial)
+
+  [[nodiscard]] static std::string parameter_name(std::size_t i) {
+    if (i < N) return "pitch_node[" + std::to_string(i) + "]_deg";
+    if (i < N + yaw_count) return "yaw_node[" + std::to_string(i - N) + "]_deg";
+    return "azimuth_deg";
+  }
+  [[nodiscard]] static inertial_plane_table from_parameters(const std::array<double, N>& time, std::span<const double> x,
+                                                            double vertical_rise, const earth::site& pad) {
+    inertial_plane_table t{time, {}, {}, units::deg_to_rad(x[parameter_count - 1]), vertical_rise};
+    for (std::size_t k = 0; k < N; ++k) t.pitch[k] = units::deg_to_rad(x[k]);
+    for (std::size_t k = 0; k < yaw_count; ++k) t.yaw[k] = units::deg_to_rad(x[N + k]);
+    // The pad's local basis at lift-off in lvtraj's inertial frame (X through Greenwich at lift-off, Z north).
+    const double cl = std::cos(pad.latitude), sl = std::sin(pad.latitude), co = std::cos(pad.longitude),
+                 so = std::sin(pad.longitude);
+    const Eigen::Vector3d up(cl * co, cl * so, sl), east(-so, co, 0.0), north(-sl * co, -sl * so, cl);
+    t.normal = up.cross(std::cos(t.azimuth) * north + std::sin(t.azimuth) * east);
+    return t;
+  }
+  [[nodiscard]] std::array<double, parameter_count> parameters() const {
+    std::array<double, parameter_count> x{};
+    for (std::size_t k = 0; k < N; ++k) x[k] = units::rad_to_deg(pitch[k]);
+    for (std::size_t k = 0; k < yaw_count; ++k) x[N + k] = units::rad_to_deg(yaw[k]);
+    x[parameter_count - 1] = units::rad_to_deg(azimuth);
+    return x;
+  }
+  /// A table's value at t: the vertical-rise value up to t_v, then linear to the first node, then the nodes.
+  [[nodiscard]] double table_at(const std::array<double, N>& y, double rise_value, double t) const {
+    if (t <= vertical_rise) return rise_value;
+    if (t < time.front()) return rise_value + (t - vertical_rise) / (time.front() - vertical_rise) * (y.front() - rise_value);
+    return control::detail::interpolate_linear(time, y, t);
+  }
+  [[nodiscard]] dynamics::thrust_angles<double> angles(const control::steering_context<double>& c, const double*) const {
+    Eigen::Vector3d up = c.up - c.up.dot(normal) * normal;  // the local vertical's projection into the plane
+    up.normalize();
+    const Eigen::Vector3d forward = normal.cross(up);
+    const double beta = table_at(pitch, std::numbers::pi / 2, c.t), delta = table_at(yaw, 0.0, c.t);
+    const Eigen::Vector3d d = std::cos(delta) * (std::sin(beta) * up + std::cos(beta) * forward) + std::sin(delta) * normal;
+    return control::angles_along(c, d);
+  }
+  [[nodiscard]] std::array<double, N + 1> breakpoints() const noexcept {
+    std::array<double, N + 1> b{vertical_rise};
+    for (std::size_t k = 0; k < N; ++k) b[k + 1] = time[k];
+    return b;
+  }
+};
+
+// ---------------------------------------------------------------------------------------------------------------
+// The problems: payload, the coast before the 4th stage, and a steering part (4 nodes, at the times below).
+constexpr std::size_t N = 4;
+constexpr std::array<double, N> node_times{10.0, 60.0, 190.0, 600.0};  // [s] the MISSION.md example's nodes
+
+auto yaw_program() {
+  return mission::make_law_program<control::angle_table<N>>(
+      [](std::span<const double> x) { return control::angle_table<N>::from_parameters(node_times, x, vls1::vertical_rise); },
+      {-10, -10, -30, -30, -89, -89, -89, -89}, {90, 90, 90, 90, 89, 89, 89, 89}, {1, 1, 1, 1, 1, 1, 1, 1});
+}
+template <bool Yaw>
+auto plane_program() {
+  using law = inertial_plane_table<N, Yaw>;
+  std::array<double, law::parameter_count> min{}, max{}, typical{};
+  for (std::size_t k = 0; k < N; ++k) min[k] = k < 2 ? -10 : -30, max[k] = 90;  // pitch nodes [deg]
+  for (std::size_t k = N; k < N + law::yaw_count; ++k) min[k] = -89, max[k] = 89;  // yaw nodes [deg]
+  min.back() = -180, max.back() = 180;                                          // azimuth [deg]
+  typical.fill(1.0);
+  return mission::make_law_program<law>(
+      [](std::span<const double> x) { return law::from_parameters(node_times, x, vls1::vertical_rise, earth::alcantara()); },
+      min, max, typical);
+}
+using yaw_controls = mission::controls<mission::payload_variable, mission::coast_variable<vls1::coast_index>, decltype(yaw_program())>;
+template <bool Yaw>
+using plane_controls = mission::controls<mission::payload_variable, mission::coast_variable<vls1::coast_index>, decltype(plane_program<Yaw>())>;
+using element_controls = mission::controls<mission::payload_variable, mission::coast_variable<vls1::coast_index>,
+                                           mission::launch_delay_variable, decltype(yaw_program())>;
+using inclined_circular = mission::inclined<mission::circular_orbit>;
+using yaw_problem = mission::trajectory_problem<first, vls1::type, atmosphere::us76, yaw_controls, inclined_circular, mission::maximum_payload>;
+template <bool Yaw>
+using plane_problem = mission::trajectory_problem<first, vls1::type, atmosphere::us76, plane_controls<Yaw>, inclined_circular, mission::maximum_payload>;
+using element_problem = mission::trajectory_problem<first, vls1::type, atmosphere::us76, element_controls, mission::keplerian_orbit,
+                                                    mission::maximum_payload>;
+
+yaw_problem with_yaw(double inclination) {
+  return {vls1::make(), vls1::environment(), yaw_controls({}, {}, yaw_program()), {{altitude}, inclination}};
+}
+template <bool Yaw>
+plane_problem<Yaw> about_plane(double inclination) {
+  return {vls1::make(), vls1::environment(), plane_controls<Yaw>({}, {}, plane_program<Yaw>()), {{altitude}, inclination}};
+}
+
+const double latitude = earth::alcantara().latitude;
+const earth::spherical planet{};
+const double v_orbit = planet.circular_speed(planet.radius() + altitude);  // [m/s] the injection speed
+const double v_eq = planet.rotation_rate() * planet.radius();              // [m/s] the equator's speed
+
+template <class S>
+double seconds_since(S start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The optimum with yaw at each inclination, by continuation from 10 deg (the MISSION.md example's start): each
+// solve starts from the previous one's x with its yaw nodes scaled by the ratio of the plane turns needed.
+struct yaw_optimum {
+  double inclination;
+  mission::solution<yaw_problem> s;
+  double wall_s;
+};
+const std::vector<yaw_optimum>& yaw_optima() {
+  static const std::vector<yaw_optimum> all = [] {
+    std::vector<yaw_optimum> out;
+    yaw_problem::variables x;
+    x << 250, 330, 80, 50, 20, 0, 5, 5, 5, 5;
+    double previous = 10.0 * deg;
+    for (const double i_deg : {10.0, 5.0, 30.0, 60.0, 80.0, 98.0}) {
+      const double i = i_deg * deg;
+      for (int k = 6; k < 10; ++k) x[k] *= (i - std::abs(latitude)) / (previous - std::abs(latitude));
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto s = mission::solve(with_yaw(i), x);
+      out.push_back({i, s, seconds_since(t0)});
+      std::printf("yaw  i = %5.1f deg: %s\n   x =", i_deg, s.summary.message().c_str());
+      for (int k = 0; k < 10; ++k) std::printf(" %.3f", s.x[k]);
+      std::printf("\n   injected i = %.6f deg, wall %.2f s\n", s.injected.inclination / deg, out.back().wall_s);
+      if (s.converged()) {
+        x = s.x;
+        previous = i;
+      }
+    }
+    return out;
+  }();
+  return all;
+}
+
+TEST(Inclination, YawSteeringReachesEveryInclinationFromTheSiteLatitudeToRetrograde) {
+  for (const auto& o : yaw_optima()) {
+    SCOPED_TRACE(o.inclination / deg);
+    ASSERT_TRUE(o.s.converged()) << o.s.summary.message();
+    EXPECT_NEAR(o.s.injected.inclination / deg, o.inclination / deg, 0.01);
+  }
+}
+
+const yaw_optimum& yaw_optimum_at(double i_deg) {
+  for (const auto& o : yaw_optima())
+    if (std::abs(o.inclination / deg - i_deg) < 1e-9) return o;
+  throw std::logic_error("no yaw optimum at this inclination");
+}
+
+TEST(Inclination, InPlaneLaunchAzimuthFollowsTheRotatingEarthFormulaAndYawGainsPayload) {
+  for (const double i_deg : {30.0, 60.0, 98.0}) {
+    SCOPED_TRACE(i_deg);
+    const auto& table = yaw_optimum_at(i_deg);
+    ASSERT_TRUE(table.s.converged()) << table.s.summary.message();
+    const double az_formula = rotating_earth_azimuth(i_deg * deg, latitude, v_orbit, v_eq);
+    plane_problem<false>::variables x;
+    x << table.s.x[0], table.s.x[1], table.s.x[2], table.s.x[3], table.s.x[4], table.s.x[5], az_formula / deg;
+    auto t0 = std::chrono::steady_clock::now();
+    const auto planar = mission::solve(about_plane<false>(i_deg * deg), x);
+    const double wall_planar = seconds_since(t0);
+    ASSERT_TRUE(planar.converged()) << planar.summary.message();
+    // The same family with yaw nodes out of the plane, from the in-plane optimum (yaw 0: a feasible start).
+    plane_problem<true>::variables y;
+    y << planar.x.head<6>(), 0, 0, 0, 0, planar.x[6];
+    t0 = std::chrono::steady_clock::now();
+    const auto yawed = mission::solve(about_plane<true>(i_deg * deg), y);
+    const double wall_yawed = seconds_since(t0);
+    std::printf("i = %5.1f deg: in-plane %.3f kg (%d it, %.2f s), azimuth %.3f deg vs formula %.3f (inertial %.3f);\n"
+                "   with yaw %.3f kg (%d it, %.2f s): gain %.3f kg, azimuth %.3f, yaw nodes %.3f %.3f %.3f %.3f deg;\n"
+                "   angle_table yaw: %.3f kg\n",
+                i_deg, planar.x[0], planar.summary.iterations, wall_planar, planar.x[6], az_formula / deg,
+                inertial_azimuth(i_deg * deg, latitude) / deg, yawed.x[0], yawed.summary.iterations, wall_yawed,
+                yawed.x[0] - planar.x[0], yawed.x[10], yawed.x[6], yawed.x[7], yawed.x[8], yawed.x[9], table.s.x[0]);
+    EXPECT_NEAR(planar.injected.inclination / deg, i_deg, 0.01);
+    EXPECT_NEAR(planar.x[6], az_formula / deg, 0.5);
+    ASSERT_TRUE(yawed.converged()) << yawed.summary.message();
+    EXPECT_NEAR(yawed.injected.inclination / deg, i_deg, 0.01);
+    EXPECT_GE(yawed.x[0], planar.x[0] - 0.01);
+  }
+}
+
+TEST(Inclination, BelowTheSiteLatitude) {
+  const auto& from = yaw_optimum_at(5.0);
+  auto x = from.s.x;
+  for (const double i_deg : {2.0, 1.5, 1.0}) {
+    const auto s = mission::solve(with_yaw(i_deg * deg), x);
+    if (s.converged()) x = s.x;
+    std::printf("dogleg i = %5.1f deg: %s\n   x =", i_deg, s.summary.message().c_str());
+    for (int k = 0; k < 10; ++k) std::printf(" %.3f", s.x[k]);
+    std::printf("\n   injected i = %.6f deg\n", s.injected.inclination / deg);
+  }
+}
+
+TEST(FullElements, AFlightsOwnOrbitIsRecoveredFromAPerturbedStart) {
+  const auto& own = yaw_optimum_at(60.0);
+  ASSERT_TRUE(own.s.converged()) << own.s.summary.message();
+  auto env = vls1::environment();
+  env.greenwich_sidereal_angle = earth::greenwich_sidereal_angle(earth::julian_date(2026, 12, 15, 20, 0, 0.0));
+  const double delay = 600.0;  // [s] the same flight 10 min later: its RAAN turned by omega_E * delay
+  const auto& o = own.s.injected;
+  const mission::keplerian_orbit target{o.semi_major_axis, o.eccentricity, o.inclination,
+                                        o.raan + env.greenwich_sidereal_angle + planet.rotation_rate() * delay, o.arg_perigee};
+  const element_problem p(vls1::make(), env, element_controls({}, {}, {}, yaw_program()), target);
+  element_problem::variables x;
+  x << own.s.x[0] - 5, own.s.x[1] + 5, 0.0, own.s.x[2] - 1, own.s.x[3] + 1, own.s.x[4] + 1, own.s.x[5] + 1,
+      own.s.x[6] * 1.05, own.s.x[7] * 1.05, own.s.x[8], own.s.x[9];
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto s = mission::solve(p, x);
+  const double wall = seconds_since(t0);
+  std::printf("elements: %s\n   x =", s.summary.message().c_str());
+  for (int k = 0; k < 11; ++k) std::printf(" %.4f", s.x[k]);
+  std::printf("\n   residuals [m/s]:");
+  for (double r : s.residuals) std::printf(" %.3g", r);
+  std::printf("\n   da %.4g m, de %.3g, di %.3g deg, draan %.3g deg, wall %.2f s\n", s.injected.semi_major_axis - target.semi_major_axis,
+              s.injected.eccentricity - target.eccentricity, (s.injected.inclination - target.inclination) / deg,
+              std::remainder(s.injected.raan - target.raan, 2 * std::numbers::pi) / deg, wall);
+  ASSERT_TRUE(s.converged()) << s.summary.message();
+}
+
+}  // namespace
