@@ -28,11 +28,11 @@ using first = dynamics::inertial_orbit_plane;
 constexpr double altitude = 500e3;  // [m] the targets' circular altitude
 
 // ---------------------------------------------------------------------------------------------------------------
-// Launch-azimuth geometry (Vallado, Fundamentals of Astrodynamics and Applications, 4th ed., Sec. 6.4, "launch
-// windows", Eq. 6-41 and the velocity triangle after it; also Curtis, Orbital Mechanics for Engineering Students,
-// Sec. 4.7): the inertial azimuth of a plane of inclination i through latitude phi, sin(Az_i) = cos(i) / cos(phi);
-// the azimuth relative to the rotating Earth, tan(Az_rot) = (v sin(Az_i) - v_eq cos(phi)) / (v cos(Az_i)), with v
-// the injection speed and v_eq = omega_E R_e the equator's speed. The northbound (ascending-node) branch.
+// Launch-azimuth geometry (Vallado, Fundamentals of Astrodynamics and Applications, 4th ed., Sec. 6.4.1; the same
+// spherical and velocity triangles in orbiterwiki.org, "Launch Azimuth"): the inertial azimuth of a plane of
+// inclination i through latitude phi, sin(Az_i) = cos(i) / cos(phi); the azimuth relative to the rotating Earth,
+// tan(Az_rot) = (v sin(Az_i) - v_eq cos(phi)) / (v cos(Az_i)), with v the injection speed and v_eq = omega_E R_e
+// the equator's speed. The northbound branch.
 double inertial_azimuth(double inclination, double latitude) { return std::asin(std::cos(inclination) / std::cos(latitude)); }
 double rotating_earth_azimuth(double inclination, double latitude, double v_orbit, double v_eq) {
   const double az = inertial_azimuth(inclination, latitude);
@@ -192,8 +192,15 @@ TEST(Inclination, YawSteeringReachesEveryInclinationFromTheSiteLatitudeToRetrogr
   for (const auto& o : yaw_optima()) {
     SCOPED_TRACE(o.inclination / deg);
     ASSERT_TRUE(o.s.converged()) << o.s.summary.message();
-    EXPECT_NEAR(o.s.injected.inclination / deg, o.inclination / deg, 0.01);
+    EXPECT_NEAR(o.s.injected.inclination / deg, o.inclination / deg, 0.01);  // the issue's 0.01 deg
+    // The orbit itself: 1 m and 1e-6 are the constraint tolerance's 1 cm of radius and 1e-4 m/s well inside.
+    EXPECT_NEAR(o.s.injected.semi_major_axis, planet.radius() + altitude, 1.0);
+    EXPECT_LT(o.s.injected.eccentricity, 1e-6);
   }
+  // The further the plane from due east, the less the Earth's rotation helps: from 5 deg on (entries 1 to 5), the
+  // payload falls with the inclination (by 14 to 36 kg between the targets, far beyond the solver's ~0.01 kg noise).
+  for (std::size_t k = 2; k < yaw_optima().size(); ++k)
+    EXPECT_LT(yaw_optima()[k].s.x[0], yaw_optima()[k - 1].s.x[0]) << yaw_optima()[k].inclination / deg;
 }
 
 const yaw_optimum& yaw_optimum_at(double i_deg) {
@@ -202,6 +209,12 @@ const yaw_optimum& yaw_optimum_at(double i_deg) {
   throw std::logic_error("no yaw optimum at this inclination");
 }
 
+// The in-plane family's azimuth is the heading of the plane the thrust adds its velocity in: the formula's velocity
+// triangle (v_orbit at Az_i = the pad's v_eq cos(phi) east + the gain at Az_rot). What the triangle leaves out (the
+// ~3000 km downrange's curvature, gravity and drag turning the path, the plane the Earth's velocity drags the orbit
+// out of) moves the optimum by 0.15 to 0.25 deg. Yaw about the same fixed plane can only add payload (its yaw 0 is
+// the in-plane optimum). angle_table's yaw, out of the instantaneous orbit plane and linear between 4 nodes, is a
+// family that does not contain the in-plane one: its optima are printed too (0.2 to 6.6 kg lower).
 TEST(Inclination, InPlaneLaunchAzimuthFollowsTheRotatingEarthFormulaAndYawGainsPayload) {
   for (const double i_deg : {30.0, 60.0, 98.0}) {
     SCOPED_TRACE(i_deg);
@@ -227,22 +240,36 @@ TEST(Inclination, InPlaneLaunchAzimuthFollowsTheRotatingEarthFormulaAndYawGainsP
                 inertial_azimuth(i_deg * deg, latitude) / deg, yawed.x[0], yawed.summary.iterations, wall_yawed,
                 yawed.x[0] - planar.x[0], yawed.x[10], yawed.x[6], yawed.x[7], yawed.x[8], yawed.x[9], table.s.x[0]);
     EXPECT_NEAR(planar.injected.inclination / deg, i_deg, 0.01);
-    EXPECT_NEAR(planar.x[6], az_formula / deg, 0.5);
+    EXPECT_NEAR(planar.x[6], az_formula / deg, 0.5);  // the issue's 0.5 deg
     ASSERT_TRUE(yawed.converged()) << yawed.summary.message();
     EXPECT_NEAR(yawed.injected.inclination / deg, i_deg, 0.01);
-    EXPECT_GE(yawed.x[0], planar.x[0] - 0.01);
+    EXPECT_GE(yawed.x[0], planar.x[0] - 0.01);  // 0.01 kg: the solver's noise on the payload
   }
 }
 
-TEST(Inclination, BelowTheSiteLatitude) {
-  const auto& from = yaw_optimum_at(5.0);
-  auto x = from.s.x;
+// No plane through the pad has an inclination below the site's latitude (2.38 deg): yaw steering flies the dog-leg
+// (the plane turned on the way towards the equator), at a cost in payload.
+TEST(Inclination, BelowTheSiteLatitudeYawFliesADogLeg) {
+  double payload = yaw_optimum_at(5.0).s.x[0];
+  auto x = yaw_optimum_at(5.0).s.x;
   for (const double i_deg : {2.0, 1.5, 1.0}) {
-    const auto s = mission::solve(with_yaw(i_deg * deg), x);
-    if (s.converged()) x = s.x;
-    std::printf("dogleg i = %5.1f deg: %s\n   x =", i_deg, s.summary.message().c_str());
-    for (int k = 0; k < 10; ++k) std::printf(" %.3f", s.x[k]);
-    std::printf("\n   injected i = %.6f deg\n", s.injected.inclination / deg);
+    SCOPED_TRACE(i_deg);
+    const auto p = with_yaw(i_deg * deg);
+    // The inclination residual cos(i_flown) - cos(i) has a slope sin(i): its default scale 1e-3 (0.06 deg at 90 deg)
+    // is 3.3 deg of inclination at 1 deg, and the solve stalls (feasible, ||Pg|| 3e-4 to 6e-3 > 1e-4). Scaled by
+    // sin(i) it means 0.06 deg at every inclination.
+    auto o = mission::default_options(p);
+    o.c_scale[3] = 1e-3 * std::sin(i_deg * deg);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto s = mission::solve(p, x, o);
+    std::printf("dog-leg i = %.1f deg: %.3f kg, %d iterations, %d flights, %.2f s; yaw nodes %.3f %.3f %.3f %.3f deg\n",
+                i_deg, s.x[0], s.summary.iterations, s.summary.function_evaluations, seconds_since(t0), s.x[6], s.x[7],
+                s.x[8], s.x[9]);
+    ASSERT_TRUE(s.converged()) << s.summary.message();
+    EXPECT_NEAR(s.injected.inclination / deg, i_deg, 0.01);  // the issue's 0.01 deg
+    EXPECT_LT(s.x[0], payload);  // each step lower costs 0.3 to 4.5 kg, far beyond the solver's ~0.01 kg noise
+    payload = s.x[0];
+    x = s.x;
   }
 }
 
@@ -270,6 +297,18 @@ TEST(FullElements, AFlightsOwnOrbitIsRecoveredFromAPerturbedStart) {
               s.injected.eccentricity - target.eccentricity, (s.injected.inclination - target.inclination) / deg,
               std::remainder(s.injected.raan - target.raan, 2 * std::numbers::pi) / deg, wall);
   ASSERT_TRUE(s.converged()) << s.summary.message();
+  // The issue's 1 mm/s on every residual (all five are speeds: h / r_p and e v_p). Their element equivalents:
+  // 1 mm/s of |h| / r_p is 2 a 1e-3 / v = 1.8 m of semi-major axis, 1.3e-7 rad of the plane's direction and 1.3e-7
+  // of eccentricity; 1 m of a is the issue's other bound.
+  for (double r : s.residuals) EXPECT_LT(std::abs(r), 1e-3);
+  EXPECT_LT(std::abs(s.injected.semi_major_axis - target.semi_major_axis), 1.0);
+  EXPECT_LT(std::abs(s.injected.eccentricity - target.eccentricity), 1.3e-7);
+  EXPECT_LT(std::abs(s.injected.inclination - target.inclination), 1.3e-7);
+  EXPECT_LT(std::abs(std::remainder(s.injected.raan - target.raan, 2 * std::numbers::pi)), 1.3e-7 / std::sin(target.inclination));
+  // The same optimum: the payload within the solver's noise (0.01 kg), and the launch delay within 1 s (the delay
+  // and the yaw nodes both turn the node: 1 s is 0.004 deg of RAAN, traded along a nearly flat valley of payload).
+  EXPECT_NEAR(s.x[0], own.s.x[0], 0.01);
+  EXPECT_NEAR(s.x[2], delay, 1.0);
 }
 
 }  // namespace
