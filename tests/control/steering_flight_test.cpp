@@ -212,8 +212,10 @@ TEST(ByPhaseFlight, FliesTheHybridMethodsTwoLawsInOneFlight) {
 // --- existing laws fly bit-identically -----------------------------------------------------------------------
 
 // VLS-1 under the paper's pitch program, default options, and the costate-free arc above: the final states printed
-// (%a) by the kernel before this change (main at 942735a) on this toolchain (GCC 12, x86-64 SSE2, no FMA). The
-// steering context now carries more, but a law that does not read it must not change a bit.
+// (%a) by the kernel on this toolchain (GCC 12, x86-64 SSE2, no FMA): first recorded at main 942735a, before the
+// steering context grew, and checked bit-identical then; recorded again after issue 10's kernel fixes (exact event
+// masses: the final masses are now exactly 440 and 800 kg; the charts at singularities), which move the last bits.
+// A law that does not read the richer context must not change a bit.
 template <class F>
 void expect_bits(const dynamics::cartesian_state& c, const std::array<double, 7>& bits) {
   const std::array<double, 7> got{c.position[0], c.position[1], c.position[2], c.velocity[0], c.velocity[1], c.velocity[2], c.mass};
@@ -226,23 +228,23 @@ TEST(ExistingLaws, FlyBitIdenticallyToTheKernelBefore) {
   };
   expect_bits<dynamics::inertial_orbit_plane>(
       fly_paper(dynamics::inertial_orbit_plane{}),
-      {0x1.81876cb3cbc4ap+22, -0x1.4a42eaed63d22p+21, -0x1.03d6df3c5a9e1p+18, 0x1.770d3c656c9ddp+11, 0x1.b4cceff0bf77ap+12,
-       0x1.c706d65c48149p+6, 0x1.b87fffffffeafp+8});
+      {0x1.81876cac1f9dap+22, -0x1.4a42eaf2b878cp+21, -0x1.03d6df39fdf26p+18, 0x1.770d3c45d8d19p+11, 0x1.b4ccefec13f4ap+12,
+       0x1.c706d67109a97p+6, 0x1.b88p+8});
   expect_bits<dynamics::planet_fixed>(
       fly_paper(dynamics::planet_fixed{}),
-      {0x1.81876ca23c7a4p+22, -0x1.4a42eaf7eddd5p+21, -0x1.03d6df368c001p+18, 0x1.770d3c1e98753p+11, 0x1.b4ccefe8235ap+12,
-       0x1.c706d68e7e3d8p+6, 0x1.b88000000059p+8});
+      {0x1.81876ca881c9fp+22, -0x1.4a42eaf572c79p+21, -0x1.03d6df38e9567p+18, 0x1.770d3c37c67b4p+11, 0x1.b4ccefe9a5d15p+12,
+       0x1.c706d679d7f14p+6, 0x1.b88p+8});
   expect_bits<dynamics::cartesian>(
       fly_paper(dynamics::cartesian{}),
-      {0x1.81876c7dca079p+22, -0x1.4a42eb0dba683p+21, -0x1.03d6df2a8d07fp+18, 0x1.770d3b8ec68cdp+11, 0x1.b4ccefd827c03p+12,
-       0x1.c706d6f64a9fcp+6, 0x1.b87fffffffd85p+8});
+      {0x1.81876cb36775ap+22, -0x1.4a42eaefaa434p+21, -0x1.03d6df3cb20d5p+18, 0x1.770d3c631c43ep+11, 0x1.b4ccefededdb7p+12,
+       0x1.c706d6593c172p+6, 0x1.b88p+8});
   const upper_stage_arc arc;
   const auto cf = control::costate_free::from_scaled(12.0 * deg, -1.3, arc.r0, arc.v0);
   const auto res = simulate::fly<dynamics::inertial_orbit_plane>(arc.veh, arc.env, cf, {}, arc.ic);
   expect_bits<dynamics::inertial_orbit_plane>(
-      res.final_inertial, {0x1.5632e776560a3p+22, 0x1.dd648e3a3c776p+21, 0x1.27598c14ec0c4p+20, -0x1.318264d00d5b6p+12,
-                           0x1.137bfd934a677p+13, 0x1.54de81c784737p+11, 0x1.8ffffffffffa5p+9});
-  EXPECT_EQ(res.final_state[dynamics::inertial_orbit_plane::size], 0x1.0e161f0177271p-2);  // beta at the end
+      res.final_inertial, {0x1.5632e776560adp+22, 0x1.dd648e3a3c765p+21, 0x1.27598c14ec0bfp+20, -0x1.318264d00d59p+12,
+                           0x1.137bfd934a658p+13, 0x1.54de81c784716p+11, 0x1.9p+9});
+  EXPECT_EQ(res.final_state[dynamics::inertial_orbit_plane::size], 0x1.0e161f0177272p-2);  // beta at the end
 }
 
 }  // namespace

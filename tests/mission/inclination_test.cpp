@@ -255,13 +255,10 @@ TEST(Inclination, BelowTheSiteLatitudeYawFliesADogLeg) {
   for (const double i_deg : {2.0, 1.5, 1.0}) {
     SCOPED_TRACE(i_deg);
     const auto p = with_yaw(i_deg * deg);
-    // The inclination residual cos(i_flown) - cos(i) has a slope sin(i): its default scale 1e-3 (0.06 deg at 90 deg)
-    // is 3.3 deg of inclination at 1 deg, and the solve stalls (feasible, ||Pg|| 3e-4 to 6e-3 > 1e-4). Scaled by
-    // sin(i) it means 0.06 deg at every inclination.
-    auto o = mission::default_options(p);
-    o.c_scale[3] = 1e-3 * std::sin(i_deg * deg);
+    // The inclination residual cos(i_flown) - cos(i) has a slope sin(i); its scale is 1e-3 sin(i) (inclined<T>), so
+    // 0.06 deg at every inclination (a fixed 1e-3 would be 3.3 deg at 1 deg, and these solves stalled).
     const auto t0 = std::chrono::steady_clock::now();
-    const auto s = mission::solve(p, x, o);
+    const auto s = mission::solve(p, x);
     std::printf("dog-leg i = %.1f deg: %.3f kg, %d iterations, %d flights, %.2f s; yaw nodes %.3f %.3f %.3f %.3f deg\n",
                 i_deg, s.x[0], s.summary.iterations, s.summary.function_evaluations, seconds_since(t0), s.x[6], s.x[7],
                 s.x[8], s.x[9]);

@@ -197,7 +197,10 @@ TEST(PathPeaks, FirstStageBurnoutAccelerationIsThrustMinusDragOverMass) {
   const double drag = 0.5 * air.density * v_rel.squaredNorm() * vls1::stage1.cd_s;  // Eq. 1
   const double expected = (thrust - drag * d.dot(v_rel.normalized())) / bo.mass_before;
   const auto& a = res.peaks->axial_acceleration;
-  EXPECT_EQ(a.t, bo.t);  // the phase end, landed on exactly
+  // the phase end: the peak is the last step end of the first stage, which the kernel lands on exactly; the pitch
+  // knot t_b1 = 62.826 and the burnout 28900 / (28900 / 62.826) = 62.826000000000008 are one ulp apart, so the peak
+  // may be recorded at either end of that sliver: one ulp of t.
+  EXPECT_NEAR(a.t, bo.t, 2 * std::numeric_limits<double>::epsilon() * bo.t);
   EXPECT_NEAR(a.value, expected, 1e-12 * expected);  // the same model evaluated twice: round-off only
   EXPECT_LT(a.value, stage.engine.vacuum_thrust() / bo.mass_before);  // ambient pressure and drag both cost
 }

@@ -191,25 +191,6 @@ struct hybrid_result {
   [[nodiscard]] bool converged() const noexcept { return mode_i.converged() && mode_ii.converged(); }
 };
 
-namespace detail {
-
-/// The gradient-projection polish, restarted from where it stopped (fresh quasi-Newton metric) while it stops
-/// short (iteration limit, stalled) and restarts remain: on VLS-Alfa the metric built along the curved valley
-/// of mode (i) crawls (200 iterations, ||P g|| 4e-3), while a restart converges in 20-45 iterations.
-template <class Problem>
-[[nodiscard]] auto polish(const Problem& p, const typename optimize::gradient_projection<Problem>::options& o,
-                          const typename Problem::variables& x0, int max_restarts) {
-  using solver = optimize::gradient_projection<Problem>;
-  using status = typename solver::status;
-  auto s = solver(p, o).solve(x0);
-  for (int k = 0; k < max_restarts && (s.status == status::iteration_limit || s.status == status::stalled); ++k) {
-    s = solver(p, o).solve(s.x);
-  }
-  return s;
-}
-
-}  // namespace detail
-
 /// Runs both modes.
 ///
 /// The solve sequence, and why (measured over seeds 1-20 on VLS-1 and both VLS-Alfa readings: 60 of 60 solves
@@ -272,11 +253,11 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
     out.starts = k + 1;
     const auto onto = optimize::gradient_projection<F1>(f1, of).solve(x0);
     if (!onto.converged()) continue;
-    out.mode_i = detail::polish(p1, o1, onto.x, opt.max_polish_restarts);
+    out.mode_i = polish(p1, o1, onto.x, opt.max_polish_restarts);
     polished = true;
   }
   // No start reached the constraints: the polish's own restoration from the swarm's best; its status says why.
-  if (!polished) out.mode_i = detail::polish(p1, o1, out.swarm.x, opt.max_polish_restarts);
+  if (!polished) out.mode_i = polish(p1, o1, out.swarm.x, opt.max_polish_restarts);
   out.margin = p1.margin(out.mode_i.x);
   out.propellant_used = out.mode_i.f;
   for (int k = 0; k < 3; ++k) out.residuals_i[k] = out.mode_i.c[k];
@@ -293,7 +274,7 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
     const P1 pk(setup, pb, opt.bounds);
     typename P1::variables xk = x;
     xk[3] = std::min(xk[3], pk.full_burn());
-    const auto sk = detail::polish(pk, o1, xk, opt.max_polish_restarts);
+    const auto sk = polish(pk, o1, xk, opt.max_polish_restarts);
     if (!sk.converged()) break;  // beyond the zero: keep the last estimate
     x_prev = x;
     p_prev = p_last;
@@ -325,7 +306,7 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
   // floor under ||P g|| near 1e-3 (measured on VLS-Alfa: the polish stalls at 7e-4 to 8e-4 otherwise); started
   // at mode (i)'s extrapolated zero-margin solution it stops within 0.004 kg of it (measured, seeds 1-20).
   o2.optimality_tolerance *= 20.0;
-  out.mode_ii = detail::polish(p2, o2, x2, opt.max_polish_restarts);
+  out.mode_ii = polish(p2, o2, x2, opt.max_polish_restarts);
   out.payload_depletion = out.mode_ii.x[0];
   for (int k = 0; k < 3; ++k) out.residuals_ii[k] = out.mode_ii.c[k];
   return out;

@@ -47,6 +47,23 @@ template <class Problem>
   return o;
 }
 
+/// The gradient-projection solve, restarted from where it stopped (fresh quasi-Newton metric) while it stops
+/// short (iteration limit, stalled) and restarts remain: on VLS-Alfa the metric built along the curved valley of the
+/// hybrid mode (i) crawls (200 iterations, ||P g|| 4e-3) while a restart converges in 20-45 iterations; a solve
+/// that stalls at the noise floor with a stale metric (Ariane 5, 2nd formulation) converges on a restart. A solve
+/// that converges the first time is untouched.
+template <class Problem>
+[[nodiscard]] auto polish(const Problem& p, const typename optimize::gradient_projection<Problem>::options& o,
+                          const typename Problem::variables& x0, int max_restarts = 2) {
+  using solver = optimize::gradient_projection<Problem>;
+  using status = typename solver::status;
+  auto s = solver(p, o).solve(x0);
+  for (int k = 0; k < max_restarts && (s.status == status::iteration_limit || s.status == status::stalled); ++k) {
+    s = solver(p, o).solve(s.x);
+  }
+  return s;
+}
+
 /// What solving a mission problem returns.
 template <class Problem>
 struct solution {
@@ -60,12 +77,13 @@ struct solution {
   [[nodiscard]] bool converged() const noexcept { return summary.converged(); }
 };
 
-/// Solves `problem` from x0 with the given settings (default_options(problem) if none).
+/// Solves `problem` from x0 with the given settings (default_options(problem) if none), restarting a solve that
+/// stops short (polish).
 template <class Problem>
 [[nodiscard]] solution<Problem> solve(const Problem& problem, const typename Problem::variables& x0,
                                       const typename optimize::gradient_projection<Problem>::options& opts) {
   solution<Problem> s;
-  s.summary = optimize::gradient_projection<Problem>(problem, opts).solve(x0);
+  s.summary = polish(problem, opts, x0);
   s.x = s.summary.x;
   s.f = s.summary.f;
   for (int k = 0; k < Problem::num_constraints; ++k) s.residuals[static_cast<std::size_t>(k)] = s.summary.c[k];
