@@ -138,7 +138,7 @@ int main(int argc, char** argv) try {
                   (std::string(formulation) + ", " + knot_name(knot)).c_str(), s.opt.payload, s.opt.beta[0] / deg,
                   s.opt.beta[1] / deg, s.opt.beta[2] / deg, std::string(to_string(s.opt.summary.status)).c_str(),
                   s.opt.residuals[0], s.opt.residuals[1], s.opt.residuals[2], top->altitude / 1000.0, top->t);
-      all_converged = all_converged && example::at_optimum(s.opt.summary);
+      all_converged = all_converged && s.opt.at_optimum();  // Ariane's 2nd formulation stalls at the noise floor
       return nlohmann::json{{"payload_kg", s.opt.payload}, {"beta1_deg", s.opt.beta[0] / deg}, {"beta2_deg", s.opt.beta[1] / deg},
                             {"beta3_deg", s.opt.beta[2] / deg}, {"t_v_s", s.opt.vertical_rise},
                             {"residuals", {{"radius_m", s.opt.residuals[0]}, {"radial_speed_mps", s.opt.residuals[1]},

@@ -237,14 +237,6 @@ bool evaluation_failed(const Summary& s) {
   return s.status == decltype(s.status)::evaluation_failed;
 }
 
-/// The optimiser ended at an optimum: converged, or stalled, i.e. (nearly) feasible with the line search unable to
-/// decrease the merit through the flights' integration noise (Ariane 5 in the 2nd formulation stops at
-/// ||P g|| = 4e-4 against 1e-4, at the same payload as the 1st to 0.01 kg). The table prints which.
-template <class Summary>
-bool at_optimum(const Summary& s) {
-  return s.converged() || s.status == decltype(s.status)::stalled;
-}
-
 /// A direct-method optimum and its trajectory flown again with 1 Hz samples (for CSV and figures).
 template <class Problem>
 struct optimum {

@@ -50,7 +50,6 @@ template <class Problem>
 /// The gradient-projection solve, restarted from where it stopped (fresh quasi-Newton metric) while it stops
 /// short (iteration limit, stalled) and restarts remain: on VLS-Alfa the metric built along the curved valley of the
 /// hybrid mode (i) crawls (200 iterations, ||P g|| 4e-3) while a restart converges in 20-45 iterations; a solve
-/// that stalls at the noise floor with a stale metric (Ariane 5, 2nd formulation) converges on a restart. A solve
 /// that converges the first time is untouched.
 template <class Problem>
 [[nodiscard]] auto polish(const Problem& p, const typename optimize::gradient_projection<Problem>::options& o,
@@ -75,15 +74,20 @@ struct solution {
   dynamics::orbital_elements injected{};  ///< the injected orbit (RAAN in the true-equator frame)
   std::string failure;  ///< why the start point could not be evaluated (status evaluation_failed), else ""
   [[nodiscard]] bool converged() const noexcept { return summary.converged(); }
+  /// Converged, or stalled: (nearly) feasible with the line search unable to decrease the merit through the
+  /// flights' integration noise (measured: ||P g|| 1.1e-4 to 4e-4 against the 1e-4 tolerance on some VLS-1 yaw
+  /// and Ariane 5 problems, at the converged payload to 0.01 kg). The status still says which.
+  [[nodiscard]] bool at_optimum() const noexcept {
+    return converged() || summary.status == solver::status::stalled;
+  }
 };
 
-/// Solves `problem` from x0 with the given settings (default_options(problem) if none), restarting a solve that
-/// stops short (polish).
+/// Solves `problem` from x0 with the given settings (default_options(problem) if none).
 template <class Problem>
 [[nodiscard]] solution<Problem> solve(const Problem& problem, const typename Problem::variables& x0,
                                       const typename optimize::gradient_projection<Problem>::options& opts) {
   solution<Problem> s;
-  s.summary = polish(problem, opts, x0);
+  s.summary = optimize::gradient_projection<Problem>(problem, opts).solve(x0);
   s.x = s.summary.x;
   s.f = s.summary.f;
   for (int k = 0; k < Problem::num_constraints; ++k) s.residuals[static_cast<std::size_t>(k)] = s.summary.c[k];

@@ -200,13 +200,12 @@ struct inclined {
     r.back() = h[2] / h.norm() - std::cos(inclination);
     return r;
   }
-  /// The inner target's scales, then 1e-3 sin(i) for the direction cosine, whose slope in i is sin(i): 1e-3 rad
-  /// (0.06 deg) of inclination at every target inclination (floored at sin(i) = 0.01, below 0.6 deg).
+  /// The inner target's scales, then 1e-3 for the direction cosine (0.06 deg at i = 90 deg).
   [[nodiscard]] std::array<double, num_residuals> scales() const {
     std::array<double, num_residuals> s{};
     const auto inner = orbit.scales();
     std::copy(inner.begin(), inner.end(), s.begin());
-    s.back() = 1e-3 * std::max(std::sin(inclination), 1e-2);
+    s.back() = 1e-3;
     return s;
   }
 };
