@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "lvtraj/earth/spherical.hpp"
 #include "lvtraj/mission/solve.hpp"
 #include "lvtraj/vehicle/vehicle.hpp"
 
@@ -81,7 +80,7 @@ template <class E>
     boost::hana::for_each(e.stages, [&](const auto& s) { if (k++ == member) v = stage_value(s, q); });
     return v;
   } else if constexpr (requires { e.second_burn_time; }) {
-    if (q == stage_parameter::thrust) return e.stage.engine.isp_vacuum * earth::standard_gravity * e.second_burn_mass_flow();
+    if (q == stage_parameter::thrust) return e.burn_thrust(e.second_burn_propellant(), e.second_burn_time).vacuum_thrust;
     return stage_value(e.stage, q);
   } else {
     return stage_value(e.stage, q);

@@ -293,15 +293,6 @@ template <class Stage>
 [[nodiscard]] double final_burn_time(const restart<Stage>& e) noexcept {
   return e.second_burn_time;
 }
-/// The mass flow of an element's last burn [kg/s].
-template <class Stage>
-[[nodiscard]] double final_mass_flow(const burn<Stage>& e) noexcept {
-  return e.stage.engine.mass_flow;
-}
-template <class Stage>
-[[nodiscard]] double final_mass_flow(const restart<Stage>& e) noexcept {
-  return e.second_burn_mass_flow();
-}
 /// Cuts the last burn off after `t` seconds (t = the full burn time: to depletion). The propellant left unburnt
 /// stays propellant (the margin, jettisoned with the stage); the dry mass and the lift-off mass do not change.
 /// Throws invalid_input naming final_burn_time unless 0 < t <= the burn time to depletion.
