@@ -4,7 +4,7 @@
 //   polynomial_pitch      the direct method (mission/max_payload.hpp, 1st formulation): maximum payload to a circular
 //                         orbit without an inclination, the paper's pitch (knot at the first burnout), with or without
 //                         the vehicle's one free coast (this file), with path constraints (path.cpp); and the
-//                         hybrid method after it (hybrid.cpp);
+//                         hybrid method or its polish alone (direct_then_polish) after it (hybrid.cpp);
 //   angle_table           a fixed payload to all five elements of an orbit, maximum final mass, launch delay and the
 //                         last burn's cut-off free (elements.cpp: tests/mission/gto_test.cpp's shape);
 //   inertial_plane_table  maximum payload to an inclined circular orbit, the launch azimuth free (inclined.cpp).
@@ -28,7 +28,8 @@ using namespace lvtraj;
 
 const char* supported =
     "three shapes, by mission.steering.family: polynomial_pitch (knot first_burnout) with objective maximum_payload to a "
-    "circular target without inclination_deg, method direct or hybrid, optionally variables.coast_s (required by hybrid); "
+    "circular target without inclination_deg, method direct, hybrid or direct_then_polish, optionally variables.coast_s "
+    "(required by hybrid and direct_then_polish); "
     "angle_table with objective maximum_final_mass to a keplerian target, method direct, optionally variables.launch_delay_s "
     "and variables.final_burn; inertial_plane_table with objective maximum_payload to a circular target with "
     "inclination_deg, method direct; path_constraints with method direct";
@@ -44,8 +45,8 @@ void require_supported(const deck::description& d) {
   const std::string& family = m.steering.family;
   const bool polynomial = family == "polynomial_pitch";
   const std::string with = " with steering " + family;
-  require(m.method == "direct" || (polynomial && m.method == "hybrid"), "mission.solver.method", m.method,
-          polynomial ? "\"direct\" or \"hybrid\"" : "\"direct\"" + with);
+  const bool hybrid = m.method != "direct";  // hybrid or direct_then_polish: both polish the costate-free law
+  require(!hybrid || polynomial, "mission.solver.method", m.method, "\"direct\"" + with);
   require(m.path_limits.empty() || m.method == "direct", "mission.path_constraints", deck::json::object(),
           "absent with method " + m.method);
   if (polynomial) {
@@ -53,9 +54,9 @@ void require_supported(const deck::description& d) {
     require(m.target.type == "circular" && !m.target.inclination, "mission.target", m.target.type,
             "a circular target without inclination_deg" + with);
     require(m.steering.knot == "first_burnout", "mission.steering.knot", m.steering.knot, "\"first_burnout\"");
-    require(!m.launch_delay.given && (!m.final_burn_min_fraction || m.method == "hybrid"), "mission.variables",
-            deck::json::object(), "only payload_kg and coast_s (and final_burn with the hybrid method)" + with);
-    require(m.method != "hybrid" || m.coast.given, "mission.variables.coast_s", deck::json::object(), "given with the hybrid method");
+    require(!m.launch_delay.given && (!m.final_burn_min_fraction || hybrid), "mission.variables", deck::json::object(),
+            "only payload_kg and coast_s (and final_burn with the methods hybrid and direct_then_polish)" + with);
+    require(!hybrid || m.coast.given, "mission.variables.coast_s", deck::json::object(), "given with the method " + m.method);
   } else if (family == "angle_table") {
     require(m.objective == "maximum_final_mass", "mission.objective", m.objective, "\"maximum_final_mass\"" + with);
     require(m.target.type == "keplerian", "mission.target.type", m.target.type, "\"keplerian\"" + with);
@@ -79,7 +80,7 @@ outcome solve(const deck::description& d, example::outputs* out, const std::stri
   const std::string& family = d.mission.steering.family;
   if (family == "angle_table") return solve_elements(d, out, stem, threads);
   if (family == "inertial_plane_table") return solve_inclined(d, out, stem, threads);
-  if (d.mission.method == "hybrid") return solve_hybrid(d, out, stem, threads);
+  if (d.mission.method != "direct") return solve_hybrid(d, out, stem, threads);  // hybrid, direct_then_polish
   if (!d.mission.path_limits.empty()) return solve_direct_with_path(d, out, stem);
   return d.mission.coast.given ? direct_outcome<0>(d, out, stem) : direct_outcome<mission::no_coast>(d, out, stem);
 }

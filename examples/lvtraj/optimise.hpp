@@ -95,7 +95,8 @@ int sweep(const std::string& file, const std::vector<std::string>& sets, const s
 int dispersions(const std::string& file, const std::vector<std::string>& sets, const example::dispersion_runner::settings& s,
                 int argc, char** argv);
 
-/// The hybrid method on a validated deck (hybrid.cpp); arguments as for solve().
+/// The hybrid method, or its polish from the direct optimum (method direct_then_polish), on a validated deck
+/// (hybrid.cpp); arguments as for solve().
 outcome solve_hybrid(const lvtraj::deck::description& d, example::outputs* out, const std::string& stem, int threads);
 /// The direct method with the deck's path constraints (path.cpp); arguments as for solve().
 outcome solve_direct_with_path(const lvtraj::deck::description& d, example::outputs* out, const std::string& stem);

@@ -39,6 +39,20 @@ TEST(PolynomialPitch, Beta1AndBeta3SetTheInitialRates) {
   EXPECT_NEAR((law.pitch_at(62.826 + h) - law.pitch_at(62.826)) / h, 0.08 * deg / (605.436 - 62.826), 1e-6);
 }
 
+TEST(PolynomialPitch, PitchRateIsTheDerivativeOfThePitch) {
+  // Central differences of a quadratic are exact up to round-off: |beta| ~ 1.6 rad, so ~1e-16 / 1e-4 s = 1e-12 rad/s.
+  const double h = 1e-4;
+  for (const double t : {10.0, 40.0, 62.0, 100.0, 400.0, 600.0}) {
+    EXPECT_NEAR(law.pitch_rate_at(t), (law.pitch_at(t + h) - law.pitch_at(t - h)) / (2 * h), 1e-10) << t;
+  }
+  // The segments' initial rates (Eq. 24: -beta1 / (t_b1 - t_v) and -beta3 / (t_bf - t_b1)), and no rate where
+  // beta is held (vertical rise, after t_bf).
+  EXPECT_NEAR(law.pitch_rate_at(6.0 + 1e-12), -72.57 * deg / (62.826 - 6.0), 1e-12);
+  EXPECT_NEAR(law.pitch_rate_at(62.826 + 1e-12), 0.08 * deg / (605.436 - 62.826), 1e-12);
+  EXPECT_EQ(law.pitch_rate_at(3.0), 0.0);
+  EXPECT_EQ(law.pitch_rate_at(700.0), 0.0);
+}
+
 TEST(PitchTable, InterpolatesLinearlyAndHoldsItsEnds) {
   const lvtraj::control::pitch_table<3> t{{0.0, 10.0, 20.0}, {1.0, 0.5, 0.0}, 0.0};
   EXPECT_DOUBLE_EQ(t.pitch_at(-1.0), 1.0);

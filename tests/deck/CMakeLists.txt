@@ -42,10 +42,15 @@ if(TARGET lvtraj_command)
   add_test(NAME lvtraj_optimise_vls_alfa COMMAND lvtraj_command optimise ${_missions}/vls_alfa.json --out ${_out}/vls_alfa)
   set_tests_properties(lvtraj_optimise_vls_alfa PROPERTIES PASS_REGULAR_EXPRESSION
     "direct +163\\.37 .*hybrid +163\\.59 \\| mode \\(i\\): margin 0\\.216 kg at the direct payload, zero-margin payload 163\\.60 kg \\(converged\\) \\| mode \\(ii\\): payload 163\\.59 kg \\(converged\\)")
+  # "direct then polish": the hybrid method's polish from the direct optimum, without the swarm: the same figures
+  add_test(NAME lvtraj_optimise_vls_alfa_direct_then_polish COMMAND lvtraj_command optimise ${_missions}/vls_alfa.json
+           --out ${_out}/vls_alfa_dtp --no-plots --set mission.solver.method=direct_then_polish)
+  set_tests_properties(lvtraj_optimise_vls_alfa_direct_then_polish PROPERTIES PASS_REGULAR_EXPRESSION
+    "direct +163\\.37 .*polish +163\\.59 \\| mode \\(i\\): margin 0\\.216 kg at the direct payload, zero-margin payload 163\\.60 kg \\(converged\\) \\| mode \\(ii\\): payload 163\\.59 kg \\(converged\\)")
   add_test(NAME lvtraj_optimise_unsupported COMMAND lvtraj_command optimise ${_missions}/vls1.json
-           --out ${_out}/unsupported --set mission.solver.method=direct_then_polish)
+           --out ${_out}/unsupported --set mission.steering.knot=first_stage_end)
   set_tests_properties(lvtraj_optimise_unsupported PROPERTIES PASS_REGULAR_EXPRESSION
-    "mission.solver.method = \"direct_then_polish\": must be \"direct\" or \"hybrid\" \\(lvtraj optimise supports")
+    "mission.steering.knot = \"first_stage_end\": must be \"first_burnout\" \\(lvtraj optimise supports")
 endif()
 
 # `lvtraj optimise` writes the JSON summary, the trajectory CSV (io::trajectory_csv_header) and the four figures, the

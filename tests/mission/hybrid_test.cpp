@@ -47,6 +47,36 @@ TEST(HybridMethod, VlsAlfaBothPropellantReadingsInject) {
   }
 }
 
+// Direct then polish (no swarm): mode (i) shot and polished from the direct optimum continued into the costate-free
+// law at the final burn's ignition reaches the hybrid method's optimum from that one start. Measured 2026-12-20:
+// VLS-1 271.691 kg, VLS-Alfa 163.597 / 163.594 kg and 50.337 / 50.336 kg (modes (i) / (ii)), as the hybrid method.
+template <class Vehicle, std::size_t CoastIndex>
+void expect_polish_alone_finds_the_hybrid_optimum(const direct_then_hybrid<Vehicle, CoastIndex>& d, const char* name) {
+  ASSERT_TRUE(d.direct.converged()) << name;
+  const auto h = mission::hybrid_method<first, CoastIndex>(d.setup);
+  const auto p = mission::direct_then_polish<first, CoastIndex>(d.setup);
+  ASSERT_TRUE(p.converged()) << name << ": " << p.mode_i.message() << "\n" << p.mode_ii.message();
+  EXPECT_EQ(p.starts, 1) << name;  // the continued start itself reaches the constraints
+  EXPECT_EQ(p.swarm.evaluations, 0) << name;
+  expect_injected(p.residuals_i);
+  expect_injected(p.residuals_ii);
+  // Both end on the same optimum: mode (ii)'s polish stops within 0.004 kg of it (hybrid_method's measurement over
+  // seeds 1-20), mode (i)'s zero-margin payload is its secant's to the 1e-3 kg margin tolerance.
+  EXPECT_NEAR(p.payload_depletion, h.payload_depletion, 0.004) << name;
+  EXPECT_NEAR(p.payload_zero_margin, h.payload_zero_margin, 0.004) << name;
+  EXPECT_NEAR(p.margin, h.margin, 0.004) << name;
+}
+
+TEST(HybridMethod, DirectThenPolishFindsTheHybridOptimumWithoutTheSwarm) {
+  expect_polish_alone_finds_the_hybrid_optimum(direct_then_hybrid<vls1::type, vls1::coast_index>(vls1::make(), 3, 270.5, 347.71),
+                                               "VLS-1");
+  for (const auto reading : {alfa::reading::from_text, alfa::reading::as_printed}) {
+    expect_polish_alone_finds_the_hybrid_optimum(
+        direct_then_hybrid<alfa::type, alfa::coast_index>(alfa::make(reading), alfa::coast_phase, 200.0, 300.0),
+        alfa::to_string(reading));
+  }
+}
+
 TEST(HybridMethod, SwarmIsIdenticalWithOneAndTwoThreads) {
   const direct_then_hybrid<vls1::type, vls1::coast_index> d(vls1::make(), 3, 270.5, 347.71);
   using P1 = mission::min_propellant_problem<first, vls1::type, atmosphere::us76, vls1::coast_index>;

@@ -68,6 +68,20 @@ struct basic_polynomial_pitch {
     return b3 - b4 * tau + b5 * tau * tau;
   }
 
+  /// d beta / dt at t [rad/s] (the derivative of pitch_at; 0 in the vertical rise and after t_bf), for double.
+  [[nodiscard]] double pitch_rate_at(double t) const {
+    constexpr double b0 = std::numbers::pi / 2;
+    if (t <= value(t_v) || t >= value(t_bf)) return 0.0;
+    if (t <= value(t_b1)) {
+      const double T1 = value(t_b1) - value(t_v);
+      const double b1 = value(beta1) / T1, b2 = -(b0 - value(beta2) - b1 * T1) / (T1 * T1);
+      return -b1 + 2 * b2 * (t - value(t_v));  // d/dt of Eq. 24's first segment
+    }
+    const double T2 = value(t_bf) - value(t_b1);
+    const double b3 = value(beta2), b4 = value(beta3) / T2, b5 = -(b3 - b4 * T2) / (T2 * T2);
+    return -b4 + 2 * b5 * (t - value(t_b1));  // d/dt of Eq. 24's second segment (notes)
+  }
+
   template <class Scalar>
   [[nodiscard]] dynamics::thrust_angles<Scalar> angles(const steering_context<Scalar>& c, const Scalar*) const {
     return {pitch_at(c.t), Scalar(0)};

@@ -24,6 +24,7 @@
 #include <numbers>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "lvtraj/control/costate_free.hpp"
 #include "lvtraj/control/polynomial_pitch.hpp"
@@ -178,7 +179,7 @@ struct hybrid_result {
   using polish_ii = typename optimize::gradient_projection<ProblemII>::summary;
   pso_summary swarm;                  ///< mode (i), at the direct method's payload
   polish_i mode_i;                    ///< mode (i) polish at the direct method's payload
-  int starts = 0;                     ///< position of the mode (i) start used (1: the swarm's best)
+  int starts = 0;                     ///< how many mode (i) starts were tried (1: the first, the swarm's best)
   double direct_payload = 0.0;        ///< [kg]
   double margin = 0.0;                ///< [kg] propellant left at the direct payload, mode (i)
   double propellant_used = 0.0;       ///< [kg] after the coast start, mode (i) at the direct payload
@@ -191,73 +192,41 @@ struct hybrid_result {
   [[nodiscard]] bool converged() const noexcept { return mode_i.converged() && mode_ii.converged(); }
 };
 
-/// Runs both modes.
-///
-/// The solve sequence, and why (measured over seeds 1-20 on VLS-1 and both VLS-Alfa readings: 60 of 60 solves
-/// converge to the same optimum; 49 of 60 did when only the swarm's best was shot from and polished once):
-///  1. PSO on mode (i) at the direct payload: the basin (it ends 0.005-0.3 from the constraints, scaled).
-///  2. Newton shooting (optimize::feasibility_problem) onto the constraints, then the polish, from the swarm's
-///     best; if either fails, from its next personal bests (5 of 60 needed 3-9 more starts; 3 of those swarm
-///     bests lie where the shooting ends infeasible: beta_0 ~ 0.45 rad with T at the full burn, a local minimum
-///     of ||c||).
-///     A polish that stops short is restarted (detail::polish): 8 of 60 reached the iteration limit otherwise.
-///  3. Mode (i)'s payload: the secant on margin(payload) = 0 from the direct payload, each step a polish; a step
-///     past the zero (infeasible: the margin cannot go negative) ends it with the last extrapolation.
-///  4. Mode (ii) polished from mode (i)'s solution path extrapolated to the zero margin, which is mode (ii)'s
-///     optimum to first order (the same vehicle with the last burn to depletion). Started from mode (i) at the
-///     direct payload instead, it stopped at the noise floor of its gradient 0.005-0.014 kg short, at a payload
-///     that depended on the seed.
-/// Across seeds the results agree to 2e-4 kg (payloads) and 1e-4 kg (margin); modes (i) and (ii) to 0.004 kg.
-/// \param setup  the direct method's solution and where the vacuum part starts
-/// \param opt  swarm, restarts and secant settings
-/// \param progress  called as progress(iteration, best_f, violation) after each PSO iteration
-/// \returns both modes' solutions, the margin at the direct payload and mode (i)'s zero-margin payload
-/// \throws lvtraj::invalid_input for max_starts < 1 or max_polish_restarts < 0
-template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosphere, class Progress = optimize::no_progress>
-[[nodiscard]] auto hybrid_method(const hybrid_setup<Vehicle, Atmosphere>& setup, const hybrid_options& opt = {},
-                                 Progress&& progress = {}) {
+namespace detail {
+
+/// The hybrid method from mode (i)'s starting points: `make_starts(p1, out)` gives them (a non-empty sequence, e.g.
+/// from a swarm it runs and records in out.swarm); then steps 2-4 of hybrid_method: the shooting and polish of mode
+/// (i) from each start in order until one converges, the secant on mode (i)'s payload, mode (ii).
+template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosphere, class MakeStarts>
+[[nodiscard]] auto hybrid_from_starts(const hybrid_setup<Vehicle, Atmosphere>& setup, const hybrid_options& opt,
+                                      MakeStarts&& make_starts) {
   using P1 = min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
   using P2 = max_payload_depletion_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
   if (opt.max_starts < 1) throw invalid_input("hybrid.max_starts", opt.max_starts, ">= 1");
   if (opt.max_polish_restarts < 0) throw invalid_input("hybrid.max_polish_restarts", opt.max_polish_restarts, ">= 0");
   hybrid_result<P1, P2> out;
   out.direct_payload = setup.vehicle.payload_mass;
-  const double rtol = setup.flight.relative_tolerance;
-
-  // Mode (i) at the direct payload: PSO (global), then the polish.
   const P1 p1(setup, out.direct_payload, opt.bounds);
-  // Constriction PSO with a ring topology: on VLS-1 it gets 3-10x closer to the thin feasible set than SPSO-2011
-  // within the same budget (measured over seeds 1-3: violation 0.02-0.09 against 0.7-1.0).
-  auto so = optimize::particle_swarm<P1>::options::constriction();
-  so.swarm_size = opt.swarm_size;
-  so.max_iterations = opt.max_iterations;
-  so.stagnation_iterations = opt.stagnation_iterations;
-  so.threads = opt.threads;
-  so.seed = opt.seed;
-  so.c_scale << 1000.0, 10.0, 10.0;
-  so.constraint_tolerance = 1e-3;  // 1 m, 0.01 m/s: PSO's job is the basin, the polish meets the constraints
-  out.swarm = optimize::particle_swarm<P1>(so).solve(p1, progress);
+  const auto starts = make_starts(p1, out);
+  const double rtol = setup.flight.relative_tolerance;
   const typename P1::variables scale1{0.1, 0.1, 100.0, 10.0};
   const auto o1 = noise_based_options<P1>(scale1, p1.residual_scales(), 10.0, rtol);
   // Onto the constraints first (Newton shooting), then minimise the propellant from there.
   using F1 = optimize::feasibility_problem<P1>;
   const F1 f1(p1);
   const auto of = noise_based_options<F1>(scale1, p1.residual_scales(), 1.0, rtol);
-  // Starting points: the swarm's best (the best point it evaluated), then its personal bests, best first.
-  const auto& bests = out.swarm.personal_bests;
-  const int n_starts = std::min(opt.max_starts, static_cast<int>(bests.size()) + 1);
+  const int n_starts = std::min(opt.max_starts, static_cast<int>(starts.size()));
   bool polished = false;
   for (int k = 0; k < n_starts && !out.mode_i.converged(); ++k) {
-    const auto& x0 = k == 0 ? out.swarm.x : bests[static_cast<std::size_t>(k - 1)];
-    if (k > 0 && x0 == out.swarm.x) continue;  // the swarm's best is often also a personal best
+    const auto& x0 = starts[static_cast<std::size_t>(k)];
     out.starts = k + 1;
     const auto onto = optimize::gradient_projection<F1>(f1, of).solve(x0);
     if (!onto.converged()) continue;
     out.mode_i = polish(p1, o1, onto.x, opt.max_polish_restarts);
     polished = true;
   }
-  // No start reached the constraints: the polish's own restoration from the swarm's best; its status says why.
-  if (!polished) out.mode_i = polish(p1, o1, out.swarm.x, opt.max_polish_restarts);
+  // No start reached the constraints: the polish's own restoration from the first start; its status says why.
+  if (!polished) out.mode_i = polish(p1, o1, starts.front(), opt.max_polish_restarts);
   out.margin = p1.margin(out.mode_i.x);
   out.propellant_used = out.mode_i.f;
   for (int k = 0; k < 3; ++k) out.residuals_i[k] = out.mode_i.c[k];
@@ -310,6 +279,126 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
   out.payload_depletion = out.mode_ii.x[0];
   for (int k = 0; k < 3; ++k) out.residuals_ii[k] = out.mode_ii.c[k];
   return out;
+}
+
+}  // namespace detail
+
+/// Runs both modes.
+///
+/// The solve sequence, and why (measured over seeds 1-20 on VLS-1 and both VLS-Alfa readings: 60 of 60 solves
+/// converge to the same optimum; 49 of 60 did when only the swarm's best was shot from and polished once):
+///  1. PSO on mode (i) at the direct payload: the basin (it ends 0.005-0.3 from the constraints, scaled).
+///  2. Newton shooting (optimize::feasibility_problem) onto the constraints, then the polish, from the swarm's
+///     best; if either fails, from its next personal bests (5 of 60 needed 3-9 more starts; 3 of those swarm
+///     bests lie where the shooting ends infeasible: beta_0 ~ 0.45 rad with T at the full burn, a local minimum
+///     of ||c||).
+///     A polish that stops short is restarted (detail::polish): 8 of 60 reached the iteration limit otherwise.
+///  3. Mode (i)'s payload: the secant on margin(payload) = 0 from the direct payload, each step a polish; a step
+///     past the zero (infeasible: the margin cannot go negative) ends it with the last extrapolation.
+///  4. Mode (ii) polished from mode (i)'s solution path extrapolated to the zero margin, which is mode (ii)'s
+///     optimum to first order (the same vehicle with the last burn to depletion). Started from mode (i) at the
+///     direct payload instead, it stopped at the noise floor of its gradient 0.005-0.014 kg short, at a payload
+///     that depended on the seed.
+/// Across seeds the results agree to 2e-4 kg (payloads) and 1e-4 kg (margin); modes (i) and (ii) to 0.004 kg.
+/// \param setup  the direct method's solution and where the vacuum part starts
+/// \param opt  swarm, restarts and secant settings
+/// \param progress  called as progress(iteration, best_f, violation) after each PSO iteration
+/// \returns both modes' solutions, the margin at the direct payload and mode (i)'s zero-margin payload
+/// \throws lvtraj::invalid_input for max_starts < 1 or max_polish_restarts < 0
+template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosphere, class Progress = optimize::no_progress>
+[[nodiscard]] auto hybrid_method(const hybrid_setup<Vehicle, Atmosphere>& setup, const hybrid_options& opt = {},
+                                 Progress&& progress = {}) {
+  using P1 = min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
+  // Mode (i) at the direct payload: PSO (global), then the polish.
+  return detail::hybrid_from_starts<Formulation, CoastIndex>(setup, opt, [&](const P1& p1, auto& out) {
+    // Constriction PSO with a ring topology: on VLS-1 it gets 3-10x closer to the thin feasible set than SPSO-2011
+    // within the same budget (measured over seeds 1-3: violation 0.02-0.09 against 0.7-1.0).
+    auto so = optimize::particle_swarm<P1>::options::constriction();
+    so.swarm_size = opt.swarm_size;
+    so.max_iterations = opt.max_iterations;
+    so.stagnation_iterations = opt.stagnation_iterations;
+    so.threads = opt.threads;
+    so.seed = opt.seed;
+    so.c_scale << 1000.0, 10.0, 10.0;
+    so.constraint_tolerance = 1e-3;  // 1 m, 0.01 m/s: PSO's job is the basin, the polish meets the constraints
+    out.swarm = optimize::particle_swarm<P1>(so).solve(p1, progress);
+    // Starting points: the swarm's best (the best point it evaluated), then its personal bests, best first (the
+    // swarm's best is often also a personal best: taken once).
+    std::vector<typename P1::variables> starts{out.swarm.x};
+    for (const auto& b : out.swarm.personal_bests)
+      if (b != out.swarm.x) starts.push_back(b);
+    return starts;
+  });
+}
+
+/// Mode (i)'s start that continues the direct method's steering into the costate-free law: the law that, at the
+/// final burn's ignition, points and turns as the direct pitch program does there (beta_b its pitch, beta_dot_b its
+/// rate, so z_b = (r^2 beta_dot_b - r v) / cos^2 beta_b, Eq. 41), carried back over the coast to its start by the
+/// law's own equations (42-43) on the coast's radius and horizontal speed (sampled every second, RK4 backwards;
+/// the attitude on the coast has no effect, so only the ignition matters); with the direct coast and the final
+/// burn to depletion (the direct optimum's margin is zero); clamped into the bounds. Continuing the pitch program
+/// at the coast's start instead (its value and rate there) extrapolates a rate that means nothing on the coast:
+/// on VLS-Alfa the shooting from it ended infeasible (measured).
+template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosphere>
+[[nodiscard]] typename min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>::variables continued_direct_start(
+    const hybrid_setup<Vehicle, Atmosphere>& setup, const min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>& p1) {
+  simulate::options o = setup.flight;
+  o.phase_limit = setup.coast_phase + 1;  // through the coast
+  o.sample_interval = 1.0;
+  const auto lower = simulate::fly<Formulation>(setup.vehicle, setup.env, setup.direct_pitch, o);
+  if (!lower.ok()) throw invalid_input("direct_then_polish.coast", setup.coast_phase, "a coast the direct optimum flies through");
+  struct point {
+    double t, r, v;
+  };
+  std::vector<point> coast;
+  for (const auto& s : lower.samples)
+    if (s.phase == static_cast<int>(setup.coast_phase))
+      coast.push_back({s.t, setup.env.planet.radius() + s.altitude, s.inertial_speed * std::cos(s.inertial_flight_path_angle)});
+  if (coast.size() < 2) throw invalid_input("direct_then_polish.coast samples", static_cast<double>(coast.size()), ">= 2");
+  const double mu = setup.env.planet.mu();
+  const auto rate = [&](double r, double v, const std::array<double, 2>& y) {  // Eqs. 42-43 (control/costate_free.hpp)
+    control::steering_context<double> c{};
+    c.r = r;
+    c.v = v;
+    c.mu = mu;
+    std::array<double, 2> dy{};
+    control::costate_free{}.derivative(c, y.data(), dy.data());
+    return dy;
+  };
+  const point& b = coast.back();
+  const double beta_b = setup.direct_pitch.pitch_at(b.t), cb = std::cos(beta_b);
+  std::array<double, 2> y{beta_b, (b.r * b.r * setup.direct_pitch.pitch_rate_at(b.t) - b.r * b.v) / (cb * cb)};  // Eq. 41
+  for (std::size_t k = coast.size() - 1; k > 0; --k) {  // RK4 from sample k back to k - 1, (r, v) linear in between
+    const point &p = coast[k], &q = coast[k - 1];
+    const double h = q.t - p.t;
+    const auto axpy = [](const std::array<double, 2>& a, double w, const std::array<double, 2>& d) {
+      return std::array<double, 2>{a[0] + w * d[0], a[1] + w * d[1]};
+    };
+    const double rm = (p.r + q.r) / 2, vm = (p.v + q.v) / 2;
+    const auto k1 = rate(p.r, p.v, y), k2 = rate(rm, vm, axpy(y, h / 2, k1)), k3 = rate(rm, vm, axpy(y, h / 2, k2)),
+               k4 = rate(q.r, q.v, axpy(y, h, k3));
+    for (int i = 0; i < 2; ++i) y[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  }
+  const double beta0 = std::clamp(y[0], -1.5, 1.5);  // the law's domain, |beta| < 86 deg
+  const double zhat0 = control::costate_free{beta0, y[1]}.zhat0(coast.front().r, coast.front().v);
+  const double coast_length = vehicle::coast_duration(Vehicle(setup.vehicle).template element<CoastIndex>());
+  typename min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>::variables x{beta0, zhat0, coast_length,
+                                                                                            p1.full_burn()};
+  return x.cwiseMax(p1.lower_bounds()).cwiseMin(p1.upper_bounds());
+}
+
+/// The hybrid method without its global search ("direct then polish"): mode (i)'s shooting and polish start from
+/// the direct optimum continued into the costate-free law (continued_direct_start), then the secant and mode (ii)
+/// as in hybrid_method. No swarm: a fraction of its cost (the swarm is ~7,500 vacuum flights); where the direct
+/// pitch is a poor start for the costate-free law the polish does not converge and its status says so (the
+/// hybrid method is then the one to run). `swarm` in the result is empty (no iterations, no evaluations).
+/// \throws lvtraj::invalid_input for max_polish_restarts < 0
+template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosphere>
+[[nodiscard]] auto direct_then_polish(const hybrid_setup<Vehicle, Atmosphere>& setup, const hybrid_options& opt = {}) {
+  using P1 = min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
+  return detail::hybrid_from_starts<Formulation, CoastIndex>(setup, opt, [&](const P1& p1, auto&) {
+    return std::array<typename P1::variables, 1>{continued_direct_start<Formulation, CoastIndex>(setup, p1)};
+  });
 }
 
 }  // namespace lvtraj::mission
