@@ -1,10 +1,12 @@
 #pragma once
-// The direct method's problem for a deck (shared by optimise.cpp, path.cpp and hybrid.cpp): maximum payload to a
-// circular orbit, the paper's polynomial pitch (knot at the first burnout), with the vehicle's free coast (CoastIndex
-// 0: the sequence's element) or without (mission::no_coast), in the 1st formulation; with the deck's path
-// constraints (deck_path_limits: one slot per path quantity) or none.
+// The direct method's problem for a deck (shared by optimise.cpp, path.cpp, elliptic.cpp and hybrid.cpp): maximum
+// payload to a circular orbit (or an elliptic one injected at perigee: Target), the paper's polynomial pitch (knot at
+// the first burnout), with the vehicle's free coast (CoastIndex 0: the sequence's element) or without
+// (mission::no_coast), in the 1st formulation; with the deck's path constraints (deck_path_limits: one slot per path
+// quantity) or none.
 #include <chrono>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <lvtraj/deck/build.hpp>
@@ -19,9 +21,19 @@
 
 namespace lvtraj_command {
 
-template <std::size_t CoastIndex, class Path = lvtraj::mission::no_path_constraints>
+template <std::size_t CoastIndex, class Path = lvtraj::mission::no_path_constraints, class Target = lvtraj::mission::circular_orbit>
 using direct_problem = lvtraj::mission::max_payload_problem<lvtraj::dynamics::inertial_orbit_plane, lvtraj::deck::deck_vehicle,
-                                                            lvtraj::atmosphere::selectable, CoastIndex, Path>;
+                                                            lvtraj::atmosphere::selectable, CoastIndex, Path, Target>;
+
+/// An elliptic orbit injected at its perigee (the direct method's other target).
+using perigee_injection = lvtraj::mission::elliptic_orbit<lvtraj::mission::injection_point::at_perigee>;
+
+/// The deck's target as Target: its altitude (circular_orbit) or its perigee and apogee altitudes.
+template <class Target>
+Target target_of(const lvtraj::deck::target_description& t) {
+  if constexpr (std::is_same_v<Target, lvtraj::mission::circular_orbit>) return {t.altitude};
+  else return {t.perigee_altitude, t.apogee_altitude};
+}
 
 /// The direct method's bounds from the deck: payload, coast, beta1..3.
 inline lvtraj::mission::direct_bounds direct_bounds_of(const lvtraj::deck::description& d) {
@@ -46,12 +58,12 @@ inline lvtraj::simulate::options flight_options_of(const lvtraj::deck::descripti
   return fo;
 }
 
-/// The problem with the deck's bounds, flight tolerance and (Path = deck_path_limits) path limits.
-template <std::size_t CoastIndex, class Path = lvtraj::mission::no_path_constraints>
-direct_problem<CoastIndex, Path> make_direct_problem(const lvtraj::deck::description& d) {
+/// The problem with the deck's target, bounds, flight tolerance and (Path = deck_path_limits) path limits.
+template <std::size_t CoastIndex, class Path = lvtraj::mission::no_path_constraints, class Target = lvtraj::mission::circular_orbit>
+direct_problem<CoastIndex, Path, Target> make_direct_problem(const lvtraj::deck::description& d) {
   Path path{};
   if constexpr (Path::count > 0) path = path_limits_of(d);
-  return {lvtraj::deck::make_vehicle(d.vehicle), lvtraj::deck::make_environment(d.environment), {d.mission.target.altitude},
+  return {lvtraj::deck::make_vehicle(d.vehicle), lvtraj::deck::make_environment(d.environment), target_of<Target>(d.mission.target),
           d.mission.steering.vertical_rise, flight_options_of(d), direct_bounds_of(d), lvtraj::mission::pitch_knot::first_burnout,
           path};
 }
@@ -73,11 +85,11 @@ typename direct_problem<CoastIndex>::variables direct_start(const lvtraj::deck::
 /// acceleration: io::trajectory_csv_header's columns, the examples' style) staged as `stem`_optimise*.
 /// With Path = deck_path_limits, the deck's path limits: each with its peak and multiplier in the table and JSON.
 /// \param x_opt if given, receives the optimum's variables (the hybrid method starts from them)
-template <std::size_t CoastIndex, class Path = lvtraj::mission::no_path_constraints>
+template <std::size_t CoastIndex, class Path = lvtraj::mission::no_path_constraints, class Target = lvtraj::mission::circular_orbit>
 outcome direct_outcome(const lvtraj::deck::description& d, example::outputs* out, const std::string& stem,
                        typename direct_problem<CoastIndex>::variables* x_opt = nullptr) {
   using lvtraj::units::rad_to_deg;
-  const auto p = make_direct_problem<CoastIndex, Path>(d);
+  const auto p = make_direct_problem<CoastIndex, Path, Target>(d);
   const auto t0 = std::chrono::steady_clock::now();
   const auto s = example::optimise_and_sample(p, direct_start<CoastIndex>(d));
   outcome o;

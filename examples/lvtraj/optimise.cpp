@@ -3,8 +3,9 @@
 // steering family:
 //   polynomial_pitch      the direct method (mission/max_payload.hpp, 1st formulation): maximum payload to a circular
 //                         orbit without an inclination, the paper's pitch (knot at the first burnout), with or without
-//                         the vehicle's one free coast (this file), with path constraints (path.cpp); and the
-//                         hybrid method or its polish alone (direct_then_polish) after it (hybrid.cpp);
+//                         the vehicle's one free coast (this file), with path constraints (path.cpp), or to an
+//                         elliptic orbit injected at perigee (elliptic.cpp); and the hybrid method or its polish
+//                         alone (direct_then_polish) after it (hybrid.cpp);
 //   angle_table           a fixed payload to all five elements of an orbit, maximum final mass, launch delay and the
 //                         last burn's cut-off free (elements.cpp: tests/mission/gto_test.cpp's shape);
 //   inertial_plane_table  maximum payload to an inclined circular orbit, the launch azimuth free (inclined.cpp).
@@ -29,7 +30,8 @@ using namespace lvtraj;
 const char* supported =
     "three shapes, by mission.steering.family: polynomial_pitch (knot first_burnout) with objective maximum_payload to a "
     "circular target without inclination_deg, method direct, hybrid or direct_then_polish, optionally variables.coast_s "
-    "(required by hybrid and direct_then_polish); "
+    "(required by hybrid and direct_then_polish), or to an elliptic target with injection at_perigee without "
+    "inclination_deg, method direct without path_constraints; "
     "angle_table with objective maximum_final_mass to a keplerian target, method direct, optionally variables.launch_delay_s "
     "and variables.final_burn; inertial_plane_table with objective maximum_payload to a circular target with "
     "inclination_deg, method direct; path_constraints with method direct";
@@ -51,8 +53,11 @@ void require_supported(const deck::description& d) {
           "absent with method " + m.method);
   if (polynomial) {
     require(m.objective == "maximum_payload", "mission.objective", m.objective, "\"maximum_payload\"" + with);
-    require(m.target.type == "circular" && !m.target.inclination, "mission.target", m.target.type,
-            "a circular target without inclination_deg" + with);
+    const bool elliptic = m.target.type == "elliptic";
+    require((m.target.type == "circular" || (elliptic && m.target.injection == "at_perigee")) && !m.target.inclination,
+            "mission.target", m.target.type, "a circular target, or an elliptic one injected at_perigee, without inclination_deg" + with);
+    require(!elliptic || (m.method == "direct" && m.path_limits.empty()), "mission.target.type", m.target.type,
+            "\"circular\" with method " + m.method + (m.path_limits.empty() ? "" : " or path_constraints"));
     require(m.steering.knot == "first_burnout", "mission.steering.knot", m.steering.knot, "\"first_burnout\"");
     require(!m.launch_delay.given && (!m.final_burn_min_fraction || hybrid), "mission.variables", deck::json::object(),
             "only payload_kg and coast_s (and final_burn with the methods hybrid and direct_then_polish)" + with);
@@ -82,6 +87,7 @@ outcome solve(const deck::description& d, example::outputs* out, const std::stri
   if (family == "inertial_plane_table") return solve_inclined(d, out, stem, threads);
   if (d.mission.method != "direct") return solve_hybrid(d, out, stem, threads);  // hybrid, direct_then_polish
   if (!d.mission.path_limits.empty()) return solve_direct_with_path(d, out, stem);
+  if (d.mission.target.type == "elliptic") return solve_direct_elliptic(d, out, stem);
   return d.mission.coast.given ? direct_outcome<0>(d, out, stem) : direct_outcome<mission::no_coast>(d, out, stem);
 }
 

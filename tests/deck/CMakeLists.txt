@@ -121,6 +121,25 @@ injected_orbit.inclination_deg:5.99:6.01;injected_orbit.raan_deg:199.99:200.01;i
 injected_orbit.apogee_altitude_km:799.99:800.01;injected_orbit.inclination_deg:98.593:98.613")
   lvtraj_optimise_figures(ariane5_51deg "payload_kg:16075.05:16077.05;injected_orbit.perigee_altitude_km:259.99:260.01;\
 injected_orbit.apogee_altitude_km:259.99:260.01;injected_orbit.inclination_deg:51.59:51.61")
+  # An elliptic target on the direct method's shape (examples/lvtraj/elliptic.cpp): VLS-1's deck to 300 x 800 km,
+  # injected at perigee. Measured 307.15 kg (35.6 kg more than the 500 km circle: a lower injection, the apogee raised
+  # by the injection speed), 15 iterations, as issue 9 measured it with the type-list vehicle (307.15 kg). Tolerances
+  # as for the path constraints below (0.1 kg: ten times the payload noise); 10 m of perigee and apogee: the
+  # residuals' constraint tolerance (1e-5 of 1 km / 10 m/s; 1e-4 m/s of speed at perigee is ~0.4 m of apogee).
+  add_test(NAME lvtraj_optimise_vls1_elliptic COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
+           -DDECK=${_missions}/vls1.json -DOUT=${_out}/vls1_elliptic
+           "-DSET=mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}"
+           "-DCHECKS=payload_kg:307.05:307.25;injected_orbit.perigee_altitude_km:299.99:300.01;\
+injected_orbit.apogee_altitude_km:799.99:800.01" -P ${_figures})
+  set_tests_properties(lvtraj_optimise_vls1_elliptic PROPERTIES TIMEOUT 600)
+  add_test(NAME lvtraj_optimise_elliptic_hybrid COMMAND lvtraj_command optimise ${_missions}/vls_alfa.json --out ${_out}/unsupported
+           --set "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}")
+  set_tests_properties(lvtraj_optimise_elliptic_hybrid PROPERTIES PASS_REGULAR_EXPRESSION
+    "mission.target.type = \"elliptic\": must be \"circular\" with method hybrid \\(lvtraj optimise supports")
+  add_test(NAME lvtraj_optimise_elliptic_free COMMAND lvtraj_command optimise ${_missions}/vls1.json --out ${_out}/unsupported
+           --set "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800, \"injection\": \"free\"}")
+  set_tests_properties(lvtraj_optimise_elliptic_free PROPERTIES PASS_REGULAR_EXPRESSION
+    "mission.target = \"elliptic\": must be a circular target, or an elliptic one injected at_perigee")
   # Path constraints (examples/lvtraj/path.cpp): VLS-1's deck with q <= 66 kPa, 92 % of its free optimum's 71.8 kPa
   # and above the 62.3 kPa the polynomial pitch can reach (README "Path constraints"), and a heat-flux limit 20 times
   # its peak. Measured: 266.90 kg (4.65 kg less than without the limit), q on the limit with multiplier 134 kg, the

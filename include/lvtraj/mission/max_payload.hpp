@@ -1,5 +1,6 @@
 #pragma once
-/// \file The direct method (paper, "First approach"): maximise the payload injected into a circular orbit over
+/// \file The direct method (paper, "First approach"): maximise the payload injected into a circular orbit (or, as a
+/// Target parameter, any 3-residual target such as elliptic_orbit<injection_point::at_perigee>) over
 /// the payload mass, the coast duration (when the vehicle has a coast) and the pitch program's beta1..beta3
 /// (Eq. 25, with the payload as a decision variable: notes, "Direct method"), subject to the injection
 /// constraints (Eqs. 26-31), with the gradient-projection optimiser. A composition of mission parts
@@ -32,23 +33,27 @@ using direct_controls = std::conditional_t<CoastIndex == no_coast, controls<payl
                                            controls<payload_variable, coast_variable<CoastIndex>, polynomial_pitch_program>>;
 
 template <class Formulation, class Vehicle, class Atmosphere, std::size_t CoastIndex = no_coast,
-          class Path = no_path_constraints>
-using direct_problem_base = trajectory_problem<Formulation, Vehicle, Atmosphere, direct_controls<CoastIndex>, circular_orbit,
+          class Path = no_path_constraints, class Target = circular_orbit>
+using direct_problem_base = trajectory_problem<Formulation, Vehicle, Atmosphere, direct_controls<CoastIndex>, Target,
                                                maximum_payload, from_pad, Path>;
 
-/// The direct method's problem, constructed from the paper's inputs; 	param Path optional limits on path peaks
-/// (mission::path_constraints<N>: inequalities, e.g. a peak dynamic pressure).
+/// The direct method's problem, constructed from the paper's inputs.
+/// \tparam Path optional limits on path peaks (mission::path_constraints<N>: inequalities, e.g. a peak dynamic
+/// pressure)
+/// \tparam Target the injection target: the paper's circular_orbit, or another with the same three residuals
+/// (radius, radial speed, horizontal speed: elliptic_orbit<injection_point::at_perigee>)
 template <class Formulation, class Vehicle, class Atmosphere, std::size_t CoastIndex = no_coast,
-          class Path = no_path_constraints>
-class max_payload_problem : public direct_problem_base<Formulation, Vehicle, Atmosphere, CoastIndex, Path> {
-  using base = direct_problem_base<Formulation, Vehicle, Atmosphere, CoastIndex, Path>;
+          class Path = no_path_constraints, class Target = circular_orbit>
+class max_payload_problem : public direct_problem_base<Formulation, Vehicle, Atmosphere, CoastIndex, Path, Target> {
+  using base = direct_problem_base<Formulation, Vehicle, Atmosphere, CoastIndex, Path, Target>;
+  static_assert(Target::num_residuals == 3, "the direct method's sensitivities read three residuals (radius, radial and horizontal speed)");
   static_assert(CoastIndex == no_coast || CoastIndex < Vehicle::num_elements, "CoastIndex is not an element index");
 
  public:
   static constexpr bool has_coast = CoastIndex != no_coast;
   using typename base::variables;
 
-  max_payload_problem(Vehicle vehicle, dynamics::environment<Atmosphere> env, circular_orbit target, double vertical_rise,
+  max_payload_problem(Vehicle vehicle, dynamics::environment<Atmosphere> env, Target target, double vertical_rise,
                       simulate::options flight = {}, direct_bounds b = {}, pitch_knot knot = pitch_knot::first_burnout,
                       Path path = {})
       : base(std::move(vehicle), std::move(env), make_controls(vertical_rise, b, knot), target, maximum_payload{}, flight,
