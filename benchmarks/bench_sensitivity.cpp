@@ -2,7 +2,7 @@
 // differences they replace, with Eigen's AutoDiffScalar<Matrix<double, n, 1>> (the library's) and with a small dual
 // type of our own (benchmarks/baselines/dual.hpp); and the optimisations with exact derivatives against finite
 // differences, in one run: VLS-1's direct method from the paper's Table 3 point (1st formulation) and the
-// transfer-orbit mission (vehicles/gto_demo.hpp) from its crude start, one thread.
+// transfer-orbit mission (vehicles/gto_demo.hpp, 12 and 20 variables) from its crude start, one thread.
 #include <cmath>
 
 #include "baselines/dual.hpp"  // the alternative measured: a small dual type of our own
@@ -111,15 +111,19 @@ void BM_maximise_payload(benchmark::State& state) {
 }
 
 namespace gto = lvtraj::vehicles::gto_demo;
-gto::problem make_gto() { return gto::make_problem(gto::transfer_orbit(gto::target_raan_deg, gto::target_arg_perigee_deg)); }
+template <std::size_t N>
+gto::problem_of<N> make_gto() {
+  return gto::make_problem<N>(gto::transfer_orbit(gto::target_raan_deg, gto::target_arg_perigee_deg));
+}
 
-/// The transfer-orbit mission (12 variables, rtol 1e-10) at its crude start: one flight (range(0) = 0) or the exact
-/// derivatives (1).
+/// The transfer-orbit mission steered by the N-node table (2 N + 2 variables: 12 with 5 nodes, 20 with 9; rtol
+/// 1e-10) at its crude start: one flight (range(0) = 0) or the exact derivatives (1).
+template <std::size_t N>
 void BM_gto_flight_or_derivatives(benchmark::State& state) {
-  const auto p = make_gto();
+  const auto p = make_gto<N>();
   const auto x = gto::crude_start(p);
   double f = 0.0;
-  gto::problem::constraints c;
+  typename gto::problem_of<N>::constraints c;
   for (auto _ : state) {
     if (state.range(0) == 0) {
       benchmark::DoNotOptimize(p.evaluate(x, f, c));
@@ -132,10 +136,12 @@ void BM_gto_flight_or_derivatives(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-/// The transfer-orbit solve from the crude start, finite differences (0) or exact derivatives (1), one thread.
+/// The transfer-orbit solve (N-node table) from the crude start, finite differences (0) or exact derivatives (1),
+/// one thread.
+template <std::size_t N>
 void BM_gto_solve(benchmark::State& state) {
-  const auto p = make_gto();
-  const lvtraj::mission::with_flight_derivatives<gto::problem> exact(p);
+  const auto p = make_gto<N>();
+  const lvtraj::mission::with_flight_derivatives<gto::problem_of<N>> exact(p);
   auto o = lvtraj::mission::default_options(p);
   o.threads = 1;
   for (auto _ : state) {
@@ -146,8 +152,10 @@ void BM_gto_solve(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-BENCHMARK(BM_gto_flight_or_derivatives)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_gto_solve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_gto_flight_or_derivatives<gto::nodes>)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_gto_solve<gto::nodes>)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_gto_flight_or_derivatives<9>)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_gto_solve<9>)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_flights)->Args({10, 0})->Args({12, 0})->Args({10, 1})->Args({12, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_derivatives_dual)->Arg(10)->Arg(12)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_derivatives_autodiff)->Arg(10)->Arg(12)->Unit(benchmark::kMicrosecond);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "central_differences.hpp"
 #include "lvtraj/mission/solve.hpp"
 #include "lvtraj/vehicles/gto_demo.hpp"
 
@@ -58,5 +59,17 @@ TEST(GtoDemo, AllFiveElementsFromACrudeStart) {
               s.summary.message().c_str(), e.perigee_altitude / 1e3, e.apogee_altitude / 1e3, e.inclination / deg,
               e.raan / deg, e.arg_perigee / deg, e.true_anomaly / deg, s.x[0], margin);
 }
+
+// Issue 12's 19-or-more-variable problem: the same mission steered by the 9-node table (20 variables). Its exact
+// gradient and Jacobian against fourth-order central differences at rtol 1e-12, 1e-5 relative on every component
+// (central_differences.hpp: what is left of 1e-5 is the differences' truncation and the flights' noise over h, as
+// for the 5-node table in sensitivity_test.cpp). Measured: at most 1.2e-8 (d e.Q / d the first yaw node), apart
+// from h_z by the launch delay, zero by symmetry and covered by the floor.
+TEST(GtoDemo, NineNodeTableExactDerivativesMatchCentralDifferences) {
+  derivative_checks::expect_transfer_orbit_matches_central_differences<9>();
+}
+
+// And both gradients lead the solver from the crude start to the same optimum within the issue's 0.01 kg.
+TEST(GtoDemo, NineNodeTableExactAndFiniteDifferenceOptimaAgree) { derivative_checks::expect_transfer_orbit_optima_agree<9>(); }
 
 }  // namespace

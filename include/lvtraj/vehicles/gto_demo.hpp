@@ -59,24 +59,49 @@ inline constexpr std::size_t upper_index = 1;  ///< the upper stage's element
 
 // --- the benchmark mission: all five elements of the transfer orbit, fixed payload, maximum final mass ----------
 
-/// Steering: a pitch-and-yaw table (control::angle_table) with nodes at the strap-ons' events, the core's burnout
-/// and the upper stage's burnout, after a vertical rise.
-inline constexpr std::size_t nodes = 5;
-inline constexpr std::array<double, nodes> node_times{20.0, 66.0, 131.0, 260.0, 760.0};  ///< [s]
+/// Steering: a pitch-and-yaw table (control::angle_table) of N nodes after a vertical rise, at the times
+/// steering_nodes<N>::times; tables of 5 and 9 nodes are defined.
+template <std::size_t N>
+struct steering_nodes;
+/// 5 nodes (12 variables, issue 9's benchmark): at the strap-ons' events, the core's burnout and the upper stage's
+/// burnout.
+template <>
+struct steering_nodes<5> {
+  static constexpr std::array<double, 5> times{20.0, 66.0, 131.0, 260.0, 760.0};  ///< [s]
+};
+/// 9 nodes (20 variables, issue 12's benchmark): the 5 above, where thrust, mass flow or drag area jump (an optimal
+/// steering has its kinks there), and
+///  - 45 s, between the pitch-over and the ground-lit burnout: the transonic and maximum-dynamic-pressure stretch,
+///    flown as a gravity turn at small angle of attack;
+///  - 195 s, the middle of the core's 129 s alone, where the vehicle leaves the sensible atmosphere and the
+///    attitude becomes free to depart from the velocity;
+///  - 427 and 593 s, the upper stage's 500 s burn in thirds: in vacuum the optimal pitch follows the linear-tangent
+///    law (tan beta linear in time), a curve that one straight segment over 500 s approximates poorly.
+template <>
+struct steering_nodes<9> {
+  static constexpr std::array<double, 9> times{20.0, 45.0, 66.0, 131.0, 195.0, 260.0, 427.0, 593.0, 760.0};  ///< [s]
+};
+inline constexpr std::size_t nodes = 5;  ///< issue 9's table, the default below
+inline constexpr std::array<double, nodes> node_times = steering_nodes<nodes>::times;
 inline constexpr double vertical_rise = 8.0;  ///< [s]
 
-/// Builds the table from its decision variables (pitch then yaw node values, degrees).
+/// Builds the N-node table from its decision variables (pitch then yaw node values, degrees).
+template <std::size_t N = nodes>
 struct table_from_parameters {
   template <class P>  // double, or a dual number (mission/sensitivity.hpp)
-  [[nodiscard]] control::angle_table<nodes, P> operator()(std::span<const P> x) const {
-    return control::angle_table<nodes, P>::from_parameters(node_times, x, vertical_rise);
+  [[nodiscard]] control::angle_table<N, P> operator()(std::span<const P> x) const {
+    return control::angle_table<N, P>::from_parameters(steering_nodes<N>::times, x, vertical_rise);
   }
 };
-using steering = mission::law_program<control::angle_table<nodes>, table_from_parameters>;
-/// x = [launch delay (s), pitch nodes (deg), yaw nodes (deg), upper stage's cut-off (s)]
-using controls = mission::controls<mission::launch_delay_variable, steering, mission::final_burn_variable<upper_index>>;
-using problem = mission::trajectory_problem<dynamics::inertial_orbit_plane, type, atmosphere::us76, controls,
-                                            mission::keplerian_orbit, mission::maximum_final_mass>;
+template <std::size_t N = nodes>
+using steering = mission::law_program<control::angle_table<N>, table_from_parameters<N>>;
+/// x = [launch delay (s), N pitch nodes (deg), N yaw nodes (deg), upper stage's cut-off (s)]: 2 N + 2 variables
+template <std::size_t N = nodes>
+using controls = mission::controls<mission::launch_delay_variable, steering<N>, mission::final_burn_variable<upper_index>>;
+template <std::size_t N = nodes>
+using problem_of = mission::trajectory_problem<dynamics::inertial_orbit_plane, type, atmosphere::us76, controls<N>,
+                                               mission::keplerian_orbit, mission::maximum_final_mass>;
+using problem = problem_of<nodes>;
 
 /// [deg] the benchmark's RAAN (true-equator frame, Greenwich at 0 at the nominal lift-off) and argument of perigee.
 /// The crude start's orbit has RAAN 217.3 deg; 130 deg puts the perigee close to where a direct ascent injects
@@ -91,20 +116,27 @@ inline constexpr double target_arg_perigee_deg = 130.0;
                                                   raan_deg * units::deg, arg_perigee_deg * units::deg);
 }
 
-/// The mission problem to `target` with a 3 t payload; pitch nodes in [-20, 90] deg, yaw nodes in [-20, 20] deg,
-/// the launch delay within half a day, the upper stage cut off no earlier than 70 % of its burn.
+/// The mission problem to `target` with a 3 t payload, steered by the N-node table; pitch nodes in [-20, 90] deg, yaw
+/// nodes in [-20, 20] deg, the launch delay within half a day, the upper stage cut off no earlier than 70 % of its
+/// burn.
 /// \param target the transfer orbit (e.g. transfer_orbit(target_raan_deg, target_arg_perigee_deg))
 /// \param flight the flights' settings (default: rtol 1e-10)
 /// \returns the problem, flown in the inertial orbit-plane formulation
-[[nodiscard]] inline problem make_problem(const mission::keplerian_orbit& target, const simulate::options& flight = {}) {
-  constexpr double p_lo = -20, p_hi = 90, y_lo = -20, y_hi = 20;
-  const steering table{table_from_parameters{},
-                       {p_lo, p_lo, p_lo, p_lo, p_lo, y_lo, y_lo, y_lo, y_lo, y_lo},
-                       {p_hi, p_hi, p_hi, p_hi, p_hi, y_hi, y_hi, y_hi, y_hi, y_hi},
-                       {10, 10, 10, 10, 10, 1, 1, 1, 1, 1}};  // deg: how far the nodes move from the crude start
-  // (pitch by tens of degrees, yaw by a few). Measured from the crude start: 35 iterations with these sizes,
-  // 156 with 1 deg for every node (same optimum).
-  return problem(make(), environment(), controls({}, table, {0.7}), target, mission::maximum_final_mass{100.0}, flight);
+template <std::size_t N = nodes>
+[[nodiscard]] problem_of<N> make_problem(const mission::keplerian_orbit& target, const simulate::options& flight = {}) {
+  const auto pitch_then_yaw = [](double pitch_deg, double yaw_deg) {
+    std::array<double, 2 * N> x{};
+    for (std::size_t k = 0; k < N; ++k) {
+      x[k] = pitch_deg;
+      x[N + k] = yaw_deg;
+    }
+    return x;
+  };
+  const steering<N> table{table_from_parameters<N>{}, pitch_then_yaw(-20, -20), pitch_then_yaw(90, 20),
+                          pitch_then_yaw(10, 1)};  // deg: how far the nodes move from the crude start
+  // (pitch by tens of degrees, yaw by a few). Measured from the crude start with 5 nodes: 35 iterations with these
+  // sizes, 156 with 1 deg for every node (same optimum).
+  return problem_of<N>(make(), environment(), controls<N>({}, table, {0.7}), target, mission::maximum_final_mass{100.0}, flight);
 }
 
 /// The crude start: launch at the nominal epoch, pitch falling on a straight line from 90 deg at lift-off to
@@ -112,11 +144,13 @@ inline constexpr double target_arg_perigee_deg = 130.0;
 /// \param p the problem (for the upper stage's full burn time)
 /// \param final_pitch_deg the straight line's pitch at the last node
 /// \returns the decision vector (launch delay, pitch and yaw nodes, cut-off)
-[[nodiscard]] inline problem::variables crude_start(const problem& p, double final_pitch_deg = 0.0) {
-  problem::variables x = problem::variables::Zero();
-  for (std::size_t k = 0; k < nodes; ++k)
-    x[1 + static_cast<int>(k)] = 90.0 + (final_pitch_deg - 90.0) * node_times[k] / node_times.back();
-  x[problem::num_variables - 1] = p.upper_bounds()[problem::num_variables - 1];
+template <std::size_t N>
+[[nodiscard]] typename problem_of<N>::variables crude_start(const problem_of<N>& p, double final_pitch_deg = 0.0) {
+  constexpr int n = problem_of<N>::num_variables;
+  constexpr auto& times = steering_nodes<N>::times;
+  auto x = problem_of<N>::variables::Zero().eval();
+  for (std::size_t k = 0; k < N; ++k) x[1 + static_cast<int>(k)] = 90.0 + (final_pitch_deg - 90.0) * times[k] / times.back();
+  x[n - 1] = p.upper_bounds()[n - 1];
   return x;
 }
 
