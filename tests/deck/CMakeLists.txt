@@ -184,7 +184,7 @@ path_constraints.dynamic_pressure_Pa.multiplier:1:100000;injected_orbit.inclinat
   lvtraj_optimise_refused(hybrid_path_constraint vls_alfa "mission.path_constraints={\"dynamic_pressure_Pa\": 40000}"
     "mission.path_constraints = {}: must be absent with method hybrid ${_supports}")
   lvtraj_optimise_refused(polynomial_inclined vls1 mission.target.inclination_deg=30
-    "mission.target = \"circular\": must be a circular target without inclination_deg with steering polynomial_pitch")
+    "mission.target = \"circular\": must be a circular target, or an elliptic one injected at_perigee, without inclination_deg with steering polynomial_pitch")
   add_test(NAME lvtraj_optimise_table_writes_nothing COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
            -DDECK=${_missions}/gto_demo.json -DOUT=${_out}/table_bad -DMODE=bad -DSET=mission.solver.method=hybrid -P ${_check})
 endif()
