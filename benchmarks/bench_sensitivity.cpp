@@ -75,9 +75,9 @@ void BM_derivatives_autodiff(benchmark::State& state) {
 void BM_derivatives_dual(benchmark::State& state) {
   const auto p = make_problem(rtol_of(state));
   const auto x = paper_point();
-  lvtraj::simulate::step_log log(1 << 14);
+  lvtraj::mission::derivative_logs logs(1 << 14);
   for (auto _ : state) {
-    const auto d = lvtraj::mission::differentiate<problem, dual>(p, x, log, [](double v, int k) { return dual::variable(v, k); });
+    const auto d = lvtraj::mission::differentiate<problem, dual>(p, x, logs, [](double v, int k) { return dual::variable(v, k); });
     if (!d.ok) state.SkipWithError("not differentiated");
     benchmark::DoNotOptimize(d);
   }

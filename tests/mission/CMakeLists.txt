@@ -11,3 +11,5 @@ lvtraj_add_test(test_mission_inclination inclination_test.cpp)
 lvtraj_add_test(test_mission_path path_constraints_test.cpp)
 lvtraj_add_test(test_mission_targets targets_test.cpp)
 lvtraj_add_test(test_mission_sensitivity sensitivity_test.cpp)
+# The hybrid method's problems (resumed start, the costate-free law's states): their own translation unit.
+lvtraj_add_test(test_mission_hybrid_sensitivity hybrid_sensitivity_test.cpp)

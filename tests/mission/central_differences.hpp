@@ -1,7 +1,8 @@
 #pragma once
 // Exact derivatives of a flight (mission/sensitivity.hpp) against central differences of whole flights, and the
 // transfer-orbit mission (vehicles/gto_demo.hpp) optimised with either: shared by sensitivity_test.cpp (VLS-1,
-// Ariane 5, the 5-node transfer orbit) and gto_test.cpp (the 9-node transfer orbit).
+// Ariane 5, the 5-node transfer orbit), gto_test.cpp (the 9-node transfer orbit) and hybrid_sensitivity_test.cpp
+// (the hybrid method's two problems).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -44,7 +45,7 @@ void expect_central_differences_agree(const Problem& p, const typename Problem::
   ASSERT_TRUE(d.ok);
   // The replay's real parts are the nominal flight's, step for step (same tableau, same order of operations): to
   // roundoff, measured 0 (Ariane 5), 2e-13 m (VLS-1) and 9e-10 m (VLS-1 in the 2nd formulation, whose chart switch
-  // is evaluated with Eigen's AutoDiff arithmetic).
+  // is evaluated with Eigen's AutoDiff arithmetic; VLS-Alfa's hybrid mode (i), whose resumed start is).
   EXPECT_LT(d.replay_residual_mismatch, 1e-8);
   double f = 0.0;
   typename Problem::constraints c;
@@ -55,7 +56,8 @@ void expect_central_differences_agree(const Problem& p, const typename Problem::
   Eigen::Matrix<double, m, n> jac_fd;
   central_differences(p, x, h, grad_fd, jac_fd);
   std::cout << "exact:\n" << d.jacobian << "\ncentral differences:\n" << jac_fd << "\nrelative difference:\n"
-            << ((d.jacobian - jac_fd).array() / jac_fd.array().abs()) << "\n" << d.steps << " steps; replay against nominal residuals " << d.replay_residual_mismatch << "\n";
+            << ((d.jacobian - jac_fd).array() / jac_fd.array().abs()) << "\ngradient, exact: " << d.gradient.transpose()
+            << "; central differences: " << grad_fd.transpose() << "\n" << d.steps << " steps; replay against nominal residuals " << d.replay_residual_mismatch << "\n";
   for (int j = 0; j < n; ++j) {
     // f is -payload or the mass spent (linear in the cut-off): the differences are exact but for roundoff
     EXPECT_NEAR(d.gradient[j], grad_fd[j], 1e-9 * (1.0 + std::abs(grad_fd[j])));

@@ -21,35 +21,41 @@
 
 #include "lvtraj/control/steering.hpp"
 #include "lvtraj/core/error.hpp"
+#include "lvtraj/core/scalar.hpp"
 #include "lvtraj/core/units.hpp"
 
 namespace lvtraj::control {
 
-struct costate_free {
+/// \tparam P the scalar of the parameters (double; a dual number for the replayed flight's derivatives,
+/// mission/sensitivity.hpp: the law's states then start with the derivatives of beta_0 and z_0)
+template <class P>
+struct basic_costate_free {
   static constexpr int extra_states = 2;  // [beta, z]
-  double beta0 = 0.0;  ///< [rad] pitch at the start of the indirect phase
-  double z0 = 0.0;     ///< [m^2/s] Eq. 41's z at the start
+  P beta0 = 0.0;  ///< [rad] pitch at the start of the indirect phase
+  P z0 = 0.0;     ///< [m^2/s] Eq. 41's z at the start
 
   /// From the scaled parameter zhat_0 and the state (r_0, v_0) at the start of the indirect phase.
-  [[nodiscard]] static costate_free from_scaled(double beta0, double zhat0, double r0, double v0) {
-    check::in_range("costate_free.beta0", beta0, -1.5, 1.5);  // |beta| < 86 deg: cos^2(beta) > 0
-    check::finite("costate_free.zhat0", zhat0);
-    check::positive("costate_free.r0", r0);
-    check::positive("costate_free.v0", v0);
-    const double c = std::cos(beta0);
-    return {beta0, r0 * v0 * zhat0 / (c * c)};
+  [[nodiscard]] static basic_costate_free from_scaled(const P& beta0, const P& zhat0, const P& r0, const P& v0) {
+    using std::cos;
+    check::in_range("costate_free.beta0", value(beta0), -1.5, 1.5);  // |beta| < 86 deg: cos^2(beta) > 0
+    check::finite("costate_free.zhat0", value(zhat0));
+    check::positive("costate_free.r0", value(r0));
+    check::positive("costate_free.v0", value(v0));
+    const P c = cos(beta0);
+    return {beta0, P(r0 * v0 * zhat0 / (c * c))};  // notes: z_0 = r_0 v_0 zhat_0 / cos^2 beta_0
   }
   /// The scaled parameter of this law at (r_0, v_0).
-  [[nodiscard]] double zhat0(double r0, double v0) const {
-    const double c = std::cos(beta0);
+  [[nodiscard]] P zhat0(const P& r0, const P& v0) const {
+    using std::cos;
+    const P c = cos(beta0);
     return z0 * c * c / (r0 * v0);
   }
 
   void validate() const {
-    check::in_range("costate_free.beta0", beta0, -1.5, 1.5);
-    check::finite("costate_free.z0", z0);
+    check::in_range("costate_free.beta0", value(beta0), -1.5, 1.5);
+    check::finite("costate_free.z0", value(z0));
   }
-  [[nodiscard]] std::array<double, 2> initial_extra() const noexcept { return {beta0, z0}; }
+  [[nodiscard]] std::array<P, 2> initial_extra() const noexcept { return {beta0, z0}; }
 
   template <class Scalar>
   [[nodiscard]] dynamics::thrust_angles<Scalar> angles(const steering_context<Scalar>&, const Scalar* extra) const {
@@ -65,6 +71,7 @@ struct costate_free {
     dextra[1] = tan(beta) * (4 * c.v * z + 3 * c.mu) / c.r;  // Eq. 43 (notes)
   }
 };
+using costate_free = basic_costate_free<double>;
 
 static_assert(steering_law<costate_free>);
 

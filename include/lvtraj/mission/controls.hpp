@@ -107,13 +107,14 @@ struct polynomial_pitch_program {
     return n[static_cast<std::size_t>(k)];
   }
   template <class V>
-  [[nodiscard]] steering_type law(const double* x, const V& v, const std::optional<simulate::initial_condition>&) const {
-    return law_of(x, v, [](const auto& ph, std::size_t) { return ph.duration; });
+  [[nodiscard]] steering_type law(const double* x, const V& v, const std::optional<simulate::initial_condition>& start) const {
+    return law_of(x, v, [](const auto& ph, std::size_t) { return ph.duration; }, start);
   }
   /// The law for parameters x of scalar P on the vehicle v whose k-th sub-phase `ph` lasts `duration(ph, k)` (a P):
-  /// t_b1 and t_bf are sums of sub-phase durations (with dual numbers, they carry a coast's derivative).
-  template <class P, class V, class Duration>
-  [[nodiscard]] control::basic_polynomial_pitch<P> law_of(const P* x, const V& v, Duration&& duration) const {
+  /// t_b1 and t_bf are sums of sub-phase durations (with dual numbers, they carry a coast's derivative). The start
+  /// (every steering part's law_of takes it, mission/sensitivity.hpp) does not enter.
+  template <class P, class V, class Duration, class Start>
+  [[nodiscard]] control::basic_polynomial_pitch<P> law_of(const P* x, const V& v, Duration&& duration, const Start&) const {
     P t_b1 = 0.0, t = 0.0;
     bool knot_found = false;
     std::size_t k = 0;
@@ -146,18 +147,30 @@ struct costate_free_program {
   template <class V> [[nodiscard]] std::array<double, 2> upper(const V&) const { return max; }
   template <class V> [[nodiscard]] std::array<double, 2> scale(const V&) const { return {0.1, 0.1}; }
   [[nodiscard]] static std::string_view name(int k) noexcept { return k == 0 ? "beta0_rad" : "zhat0"; }
-  /// The law at the start state (r_0 and the horizontal inertial speed v_0 there).
+  /// The law at the start state c (r_0 and the horizontal inertial speed v_0 there), of scalar S (double, or a dual
+  /// number: then beta_0, zhat_0 and the state carry their derivatives into z_0).
+  template <class S>
+  [[nodiscard]] static control::basic_costate_free<S> law_at(const dynamics::basic_cartesian_state<S>& c, const S& beta0,
+                                                             const S& zhat0) {
+    using std::sqrt;
+    const S r0 = c.position.norm();
+    const S u0 = c.velocity.dot(c.position) / r0;
+    const S v0_squared = c.velocity.squaredNorm() - u0 * u0;
+    return control::basic_costate_free<S>::from_scaled(beta0, zhat0, r0, value(v0_squared) > 0.0 ? S(sqrt(v0_squared)) : S(0.0));
+  }
   [[nodiscard]] static steering_type law_at(const simulate::initial_condition& ic, double beta0, double zhat0) {
-    const Eigen::Vector3d& R = ic.state.position;
-    const double r0 = R.norm();
-    const double u0 = ic.state.velocity.dot(R) / r0;
-    const double v0 = std::sqrt(std::max(0.0, ic.state.velocity.squaredNorm() - u0 * u0));
-    return control::costate_free::from_scaled(beta0, zhat0, r0, v0);
+    return law_at(ic.state, beta0, zhat0);
   }
   template <class V>
-  [[nodiscard]] steering_type law(const double* x, const V&, const std::optional<simulate::initial_condition>& start) const {
+  [[nodiscard]] steering_type law(const double* x, const V& v, const std::optional<simulate::initial_condition>& start) const {
+    return law_of(x, v, nullptr, start);
+  }
+  /// The law for parameters x of scalar P from the start `start` of the same scalar (mission/sensitivity.hpp).
+  template <class P, class V, class Duration>
+  [[nodiscard]] control::basic_costate_free<P> law_of(const P* x, const V&, Duration&&,
+                                                      const std::optional<simulate::basic_initial_condition<P>>& start) const {
     if (!start) throw invalid_input("costate_free_program.start", 0.0, "a resumed flight (the law starts in vacuum)");
-    return law_at(*start, x[0], x[1]);
+    return law_at(start->state, x[0], x[1]);
   }
 };
 
@@ -181,8 +194,9 @@ struct law_program {
     return make(std::span<const double>(x, Law::parameter_count));
   }
   /// The law for parameters of scalar P (a dual number: mission/sensitivity.hpp), when `make` takes a span of P.
-  template <class P, class V, class Duration>
-  [[nodiscard]] auto law_of(const P* x, const V&, Duration&&) const -> decltype(make(std::span<const P>(x, Law::parameter_count))) {
+  template <class P, class V, class Duration, class Start>
+  [[nodiscard]] auto law_of(const P* x, const V&, Duration&&, const Start&) const
+      -> decltype(make(std::span<const P>(x, Law::parameter_count))) {
     return make(std::span<const P>(x, Law::parameter_count));
   }
 };

@@ -95,9 +95,11 @@ class trajectory_problem {
     return v;
   }
   /// The flight plan at x; nullopt when its start cannot be reached (a lower flight failed).
-  [[nodiscard]] std::optional<plan> plan_at(const variables& x) const {
+  [[nodiscard]] std::optional<plan> plan_at(const variables& x) const { return plan_at(x, flight_); }
+  /// The same with a lower flight (after_lower_flight) flown with `start_flight`, e.g. logging its steps.
+  [[nodiscard]] std::optional<plan> plan_at(const variables& x, const simulate::options& start_flight) const {
     Vehicle v = vehicle_at(x);
-    const flight_start s = start_.template start<Formulation>(v, env_, flight_);
+    const flight_start s = start_.template start<Formulation>(v, env_, start_flight);
     if (!s.ok) return std::nullopt;
     steering_type law = controls_.law(x, v, s.at);
     const double theta = env_.greenwich_sidereal_angle + env_.planet.rotation_rate() * controls_.launch_delay(x);

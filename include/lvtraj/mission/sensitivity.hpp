@@ -7,16 +7,20 @@
 /// The decision variables are seeded where they enter the flight: the payload in the lift-off mass, a coast's
 /// length in its sub-phase's duration (so in every later event time, and in the pitch program's t_bf), the
 /// steering part's parameters in its dual-number law, a final burn's cut-off in its duration and its jettisoned
-/// propellant, a launch delay in Greenwich's sidereal angle. Supported compositions (others return
-/// `supported = false`, and the caller falls back to finite differences): from the pad; parts payload_variable,
-/// coast_variable<I>, final_burn_variable<I>, launch_delay_variable and a steering part with `law_of`
-/// (polynomial_pitch_program; law_program when its maker takes a span of any scalar, as gto_demo's); a target whose
-/// residuals are templated on the scalar (circular_orbit, keplerian_orbit); objectives maximum_payload,
-/// maximum_final_mass and minimum_time; no path constraints.
+/// propellant, a launch delay in Greenwich's sidereal angle. A flight resumed after a lower flight flown again for
+/// every x (after_lower_flight, the hybrid method's mode (ii)) is replayed in two parts: the lower flight from the
+/// pad, whose end (carrying the payload's derivatives) is the dual start of the upper one. Supported compositions
+/// (others return `supported = false`, and the caller falls back to finite differences): starts from_pad,
+/// from_state and after_lower_flight; parts payload_variable, coast_variable<I>, final_burn_variable<I>,
+/// launch_delay_variable and a steering part with `law_of` (polynomial_pitch_program; costate_free_program, whose
+/// z_0 takes the derivatives of beta_0, zhat_0 and the start state; law_program when its maker takes a span of any
+/// scalar, as gto_demo's); a target whose residuals are templated on the scalar (circular_orbit, keplerian_orbit);
+/// objectives maximum_payload, maximum_final_mass and minimum_time; no path constraints.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <type_traits>
 #include <utility>
 
@@ -44,6 +48,11 @@ struct problem_derivatives {
 };
 
 namespace detail {
+
+template <class S>
+inline constexpr bool is_after_lower_flight = false;
+template <class Law>
+inline constexpr bool is_after_lower_flight<after_lower_flight<Law>> = true;
 
 template <class P>
 inline constexpr bool is_coast_variable = false;
@@ -90,23 +99,32 @@ template <std::size_t I, class Vehicle>
 
 }  // namespace detail
 
+/// The step logs of a derivative call, reserved by the caller: the nominal flight's and its lower flight's
+/// (after_lower_flight; unused otherwise).
+struct derivative_logs {
+  simulate::step_log flight, lower;
+  explicit derivative_logs(std::size_t capacity) : flight(capacity), lower(capacity) {}
+};
+
 /// The objective's and residuals' derivatives at x with the forward-mode scalar D (lvtraj::forward_scalar<n>, or any
-/// dual number type: `seed(value, k)` makes x_k's), using `log` (reserved by the caller) for the nominal flight's
-/// steps.
+/// dual number type: `seed(value, k)` makes x_k's), using `logs` for the flights' steps.
 template <class Problem, class D, class Seed>
 [[nodiscard]] problem_derivatives<Problem> differentiate(const Problem& p, const typename Problem::variables& x,
-                                                         simulate::step_log& log, Seed&& seed) {
+                                                         derivative_logs& logs, Seed&& seed) {
   using C = typename Problem::controls_type;
   using Formulation = typename Problem::formulation;
   constexpr int n = Problem::num_variables, m = Problem::num_constraints;
   problem_derivatives<Problem> out;
 
   // What the composition allows.
-  constexpr bool from_pad_start = std::is_same_v<std::decay_t<decltype(p.start_policy())>, from_pad>;
+  using Start = std::decay_t<decltype(p.start_policy())>;
+  constexpr bool known_start = std::is_same_v<Start, from_pad> || std::is_same_v<Start, from_state> ||
+                               detail::is_after_lower_flight<Start>;
   constexpr bool no_inequalities = Problem::num_inequalities == 0;
   using steering = typename C::steering_part_type;
-  constexpr bool dual_law = requires(const steering& s, const D* xd, const typename Problem::vehicle_type& v) {
-    s.law_of(xd, v, [](const auto&, std::size_t) { return D(0.0); });
+  using dual_start = std::optional<simulate::basic_initial_condition<D>>;
+  constexpr bool dual_law = requires(const steering& s, const D* xd, const typename Problem::vehicle_type& v, const dual_start& a) {
+    s.law_of(xd, v, [](const auto&, std::size_t) { return D(0.0); }, a);
   };
   constexpr bool dual_target = requires(const typename Problem::target_type& t, const dynamics::basic_cartesian_state<D>& c,
                                         const D& theta, const earth::spherical& e) {
@@ -122,7 +140,7 @@ template <class Problem, class D, class Seed>
   using O = std::decay_t<decltype(p.objective())>;
   constexpr bool known_objective = std::is_same_v<O, maximum_payload> || std::is_same_v<O, maximum_final_mass> ||
                                    std::is_same_v<O, minimum_time>;
-  if constexpr (!(from_pad_start && no_inequalities && dual_law && dual_target && known_objective)) {
+  if constexpr (!(known_start && no_inequalities && dual_law && dual_target && known_objective)) {
     out.supported = false;
     return out;
   } else {
@@ -130,13 +148,16 @@ template <class Problem, class D, class Seed>
       out.supported = false;
       return out;
     }
-    const auto plan = p.plan_at(x);
-    if (!plan) return out;
+    simulate::options lower_options = p.flight_options();
+    logs.lower.clear();
+    lower_options.accepted_steps = &logs.lower;
+    const auto plan = p.plan_at(x, lower_options);  // a lower flight logs its steps
+    if (!plan || logs.lower.overflow()) return out;
     simulate::options o = p.flight_options();
-    log.clear();
-    o.accepted_steps = &log;
+    logs.flight.clear();
+    o.accepted_steps = &logs.flight;
     const auto nominal = p.fly(*plan, o);
-    if (!nominal.ok() || log.overflow()) return out;
+    if (!nominal.ok() || logs.flight.overflow()) return out;
     out.steps = nominal.steps;
     const auto r = p.residuals(*plan, nominal);
     for (int i = 0; i < m; ++i) out.c[i] = r[static_cast<std::size_t>(i)];
@@ -174,10 +195,24 @@ template <class Problem, class D, class Seed>
         theta = D(theta + p.environment().planet.rotation_rate() * unit(offset));  // theta_g + omega_E delay
       }
     });
+    // Where the flight starts, with its derivatives: the pad, a fixed state, or the replayed lower flight's end.
+    dual_start start;
+    if constexpr (std::is_same_v<Start, from_state>) {
+      start = simulate::constant_start<D>(*plan->start);
+    } else if constexpr (detail::is_after_lower_flight<Start>) {
+      const auto lower = simulate::replay<Formulation>(plan->vehicle, p.environment(), p.start_policy().law, terms,
+                                                       logs.lower, dual_start{}, p.start_policy().phase);
+      if (!lower.supported) {
+        out.supported = false;
+        return out;
+      }
+      if (!lower.matched) return out;
+      start = simulate::resume_after(lower, p.start_policy().phase);
+    }
     const auto law = p.controls().template part<steering>().law_of(
         xd.data() + C::template offset_of<steering>(), plan->vehicle,
-        [&](const auto&, std::size_t k) { return terms.duration[k]; });
-    const auto end = simulate::replay<Formulation>(plan->vehicle, p.environment(), law, terms, log);
+        [&](const auto&, std::size_t k) { return terms.duration[k]; }, start);
+    const auto end = simulate::replay<Formulation>(plan->vehicle, p.environment(), law, terms, logs.flight, start);
     if (!end.supported) {
       out.supported = false;
       return out;
@@ -187,7 +222,8 @@ template <class Problem, class D, class Seed>
     const auto rd = p.target().residuals(end.final_inertial, theta, p.environment().planet);
     D fd;
     if constexpr (std::is_same_v<O, maximum_payload>) fd = -payload;                                       // f = -payload
-    else if constexpr (std::is_same_v<O, maximum_final_mass>) fd = terms.liftoff_mass - end.final_inertial.mass;  // m0 - m_f
+    else if constexpr (std::is_same_v<O, maximum_final_mass>)  // m(start) - m_f
+      fd = (start ? start->state.mass : terms.liftoff_mass) - end.final_inertial.mass;
     else fd = end.final_time;                                                                              // minimum time
     const auto derivative = [](const D& y, int j) -> double {
       if constexpr (requires { y.d; }) return y.d[static_cast<std::size_t>(j)];
@@ -209,9 +245,9 @@ template <class Problem, class D, class Seed>
 template <class Problem>
 [[nodiscard]] problem_derivatives<Problem> differentiate(const Problem& p, const typename Problem::variables& x) {
   constexpr std::size_t reserved_steps = 1 << 14;  // 16384 steps (512 KiB); VLS-1 takes ~400 at rtol 1e-12
-  thread_local simulate::step_log log(reserved_steps);
+  thread_local derivative_logs logs(reserved_steps);
   constexpr int n = Problem::num_variables;
-  return differentiate<Problem, forward_scalar<n>>(p, x, log, [](double v, int k) { return seeded<n>(v, k); });
+  return differentiate<Problem, forward_scalar<n>>(p, x, logs, [](double v, int k) { return seeded<n>(v, k); });
 }
 
 /// A mission problem that hands the optimiser its exact derivatives (optimize::provides_derivatives): the same

@@ -66,11 +66,14 @@ namespace lvtraj::simulate {
 /// is ignored). With `first_phase = k > 0` it resumes a flight at the start of the vehicle's k-th sub-phase
 /// (counted over all elements from 0) with the state's mass, e.g. from an event of an earlier flight: the
 /// hybrid method flies the atmospheric part once and the vacuum part many times from there.
-struct initial_condition {
-  double time = 0.0;                    ///< [s] since lift-off (the steering law's clock)
-  dynamics::cartesian_state state{};    ///< inertial position and velocity, and the mass when resuming
-  std::size_t first_phase = 0;          ///< sub-phase to start at
+/// \tparam Scalar double; a dual number where the start carries derivatives (simulate/sensitivity.hpp)
+template <class Scalar>
+struct basic_initial_condition {
+  Scalar time = 0.0;                               ///< [s] since lift-off (the steering law's clock)
+  dynamics::basic_cartesian_state<Scalar> state{};  ///< inertial position and velocity, and the mass when resuming
+  std::size_t first_phase = 0;                     ///< sub-phase to start at
 };
+using initial_condition = basic_initial_condition<double>;
 
 /// Inertial state of a vehicle standing on the pad at t = 0: position on the sphere, velocity omega_E x r.
 [[nodiscard]] inline dynamics::cartesian_state on_pad(const earth::spherical& planet, const earth::site& s, double mass) {

@@ -12,14 +12,21 @@
 /// nominal flight, with its derivative. The lift-off mass (the payload) and each sub-phase's jettisoned mass are
 /// dual too. Branches (atmosphere layers, pitch segments, the chart) follow the nominal flight.
 ///
+/// A flight may start at a resumed state (basic_initial_condition, its time and state dual: the end of a lower
+/// flight replayed before it) and stop at a phase limit, as fly() does. A steering law with states of its own (the
+/// costate-free law's beta and z) has them appended to the replayed state, starting at its initial_extra(), which
+/// is dual when the law's parameters are.
+///
 /// Not replayed (the replay reports `supported = false` and the caller falls back to finite differences): a
-/// heat-flux fairing rule (its jettison time is a root of the flight), a steering law with its own states, a
-/// resumed start, a chart switch in a formulation whose coordinate change is not templated.
+/// heat-flux fairing rule (its jettison time is a root of the flight), a law whose states start at
+/// initial_extra_at() or are reset on_phase_start() (control::by_phase), a chart switch in a formulation whose
+/// coordinate change is not templated.
 /// Allocation: none (fixed-size duals, states and per-phase tables; the step log is reserved by its owner).
 #include <algorithm>
 #include <array>
-#include <limits>
 #include <cstddef>
+#include <limits>
+#include <optional>
 #include <span>
 #include <tuple>
 #include <type_traits>
@@ -63,6 +70,12 @@ template <class D, class Vehicle>
   return t;
 }
 
+/// A fixed start (no derivatives) in dual numbers.
+template <class D>
+[[nodiscard]] basic_initial_condition<D> constant_start(const initial_condition& ic) {
+  return {D(ic.time), {ic.state.position.template cast<D>(), ic.state.velocity.template cast<D>(), D(ic.state.mass)}, ic.first_phase};
+}
+
 /// The replayed flight's end, in dual numbers.
 template <class D, int N>
 struct dual_flight_end {
@@ -71,8 +84,18 @@ struct dual_flight_end {
   D final_time = 0.0;
   Eigen::Matrix<D, N, 1> final_state = Eigen::Matrix<D, N, 1>::Zero();  ///< in the chart it ended in
   dynamics::basic_cartesian_state<D> final_inertial{};
+  D pending_drop = 0.0;  ///< [kg] the mass jettisoned at the end of the last sub-phase flown (not yet subtracted)
   [[nodiscard]] bool ok() const noexcept { return supported && matched; }
 };
+
+/// Where the next sub-phase resumes after a replayed flight that stopped at a phase limit: its end, after the last
+/// sub-phase's jettison (as mission::resume_after does for a flight).
+template <class D, int N>
+[[nodiscard]] basic_initial_condition<D> resume_after(const dual_flight_end<D, N>& lower, std::size_t next_phase) {
+  basic_initial_condition<D> ic{lower.final_time, lower.final_inertial, next_phase};
+  ic.state.mass = lower.final_inertial.mass - lower.pending_drop;
+  return ic;
+}
 
 namespace detail {
 
@@ -123,7 +146,9 @@ class dual_replay {
   static constexpr int n = state_size<Formulation, Law>;
   using state_type = Eigen::Matrix<D, n, 1>;
   using terms_type = dual_vehicle_terms<D, max_phases_of<Vehicle>>;
-  static_assert(Law::extra_states == 0, "the replay differentiates steering laws without states of their own");
+  static constexpr bool starts_own_states = requires(const Law& l, const control::steering_context<double>& c, double* e) {
+    l.initial_extra_at(c);
+  } || requires(const Law& l, const control::steering_context<double>& c, double* e) { l.on_phase_start(c, e); };
   static constexpr std::size_t max_breakpoints = [] {
     if constexpr (requires(const Law& l) { l.breakpoints(); })
       return std::tuple_size_v<std::decay_t<decltype(std::declval<const Law&>().breakpoints())>>;
@@ -132,27 +157,47 @@ class dual_replay {
   }();
 
   dual_replay(const Vehicle& v, const dynamics::environment<Atmosphere>& env, const Law& law, const terms_type& terms,
-              const step_log& log)
-      : vehicle_(v), env_(env), law_(law), terms_(terms), steps_(log.steps()) {}
+              const step_log& log, const std::optional<basic_initial_condition<D>>& start, std::size_t phase_limit)
+      : vehicle_(v), env_(env), law_(law), terms_(terms), steps_(log.steps()), start_(start), phase_limit_(phase_limit) {}
 
   dual_flight_end<D, n> run() {
     if (vehicle_.payload_fairing.mass > 0.0 && vehicle_.payload_fairing.on_heat_flux()) end_.supported = false;
+    if constexpr (starts_own_states) end_.supported = false;
     if (!end_.ok()) return end_;
-    // The pad state as in fly(): only its mass depends on the decision variables.
-    const dynamics::cartesian_state c0 = on_pad(env_.planet, env_.site, value(terms_.liftoff_mass));
-    Eigen::Matrix<double, n, 1> x0 = Eigen::Matrix<double, n, 1>::Zero();
+    // The start as in fly(): the pad, whose state depends on the decision variables through its mass only, or the
+    // resumed state, dual all through (first_phase > 0: with its own mass).
+    dynamics::basic_cartesian_state<D> c0;
+    if (start_) {
+      c0 = start_->state;
+      t_ = start_->time;
+    } else {
+      const dynamics::cartesian_state pad = on_pad(env_.planet, env_.site, 0.0);
+      c0.position = pad.position.template cast<D>();
+      c0.velocity = pad.velocity.template cast<D>();
+    }
+    const std::size_t first_phase = start_ ? start_->first_phase : 0;
+    if (first_phase == 0) c0.mass = terms_.liftoff_mass;
     startup_ = !steps_.empty() && steps_.front().startup_chart;
-    if (startup_) dynamics::cartesian::from_cartesian(c0, 0.0, env_.planet, x0);
-    else Formulation::from_cartesian(c0, 0.0, env_.planet, x0);
-    for (int i = 0; i < n; ++i) x_[i] = D(x0[i]);
-    x_[Formulation::size - 1] = terms_.liftoff_mass;
-    r_ = D(c0.position.norm());  // as fly(): the kink predictor's radius and rates at the start
-    r_dot_ = D(c0.position.dot(c0.velocity) / c0.position.norm());
+    constexpr bool templated = requires(const dynamics::basic_cartesian_state<D>& c, const D& t, const earth::spherical& e,
+                                        state_type& x) { Formulation::from_cartesian(c, t, e, x); };
+    if constexpr (templated) {
+      if (startup_) dynamics::cartesian::from_cartesian(c0, t_, env_.planet, x_);
+      else Formulation::from_cartesian(c0, t_, env_.planet, x_);
+    } else {
+      end_.supported = false;
+      return end_;
+    }
+    if constexpr (Law::extra_states > 0) {  // the law's own states, as fly() starts them
+      const auto e = law_.initial_extra();
+      for (int j = 0; j < Law::extra_states; ++j) x_[Formulation::size + j] = D(e[static_cast<std::size_t>(j)]);
+    }
+    r_ = c0.position.norm();  // as fly(): the kink predictor's radius and rates at the start
+    r_dot_ = D(c0.position.dot(c0.velocity)) / r_;
     r_ddot_ = D(0.0);
     std::size_t k = 0;
     boost::hana::for_each(vehicle_.elements, [&](const auto& el) {
       el.for_each_phase([&](const auto& ph) {
-        if (end_.ok()) fly_phase(ph, k);
+        if (end_.ok() && k >= first_phase && k < phase_limit_) fly_phase(ph, k);
         ++k;
       });
     });
@@ -161,6 +206,7 @@ class dual_replay {
     end_.final_state = x_;
     end_.final_inertial = startup_ ? dynamics::cartesian::to_cartesian(x_, t_, env_.planet)
                                    : Formulation::to_cartesian(x_, t_, env_.planet);
+    end_.pending_drop = pending_drop_;
     return end_;
   }
 
@@ -282,6 +328,8 @@ class dual_replay {
   const Law& law_;
   const terms_type& terms_;
   std::span<const step_log::step> steps_;
+  std::optional<basic_initial_condition<D>> start_;
+  std::size_t phase_limit_;
   std::size_t next_ = 0;
   dual_flight_end<D, n> end_{};
   state_type x_ = state_type::Zero(), dxdt_ = state_type::Zero(), x_new_ = state_type::Zero(), dxdt_new_ = state_type::Zero();
@@ -294,13 +342,16 @@ class dual_replay {
 
 }  // namespace detail
 
-/// Replays the flight whose accepted steps are `log` (flown by fly<Formulation>() from the pad with the vehicle
-/// `v` and the steering law whose dual-number twin is `law`) with dual numbers D; `terms` are the vehicle's
-/// lift-off mass and sub-phase durations and drops with their derivatives (constant_terms(), then seeded).
+/// Replays the flight whose accepted steps are `log` (flown by fly<Formulation>() with the vehicle `v` and the
+/// steering law whose dual-number twin is `law`, from the pad or from `start`, up to `phase_limit`) with dual
+/// numbers D; `terms` are the vehicle's lift-off mass and sub-phase durations and drops with their derivatives
+/// (constant_terms(), then seeded).
 template <class Formulation, class Vehicle, class Atmosphere, class Law, class D>
 [[nodiscard]] auto replay(const Vehicle& v, const dynamics::environment<Atmosphere>& env, const Law& law,
-                          const dual_vehicle_terms<D, max_phases_of<Vehicle>>& terms, const step_log& log) {
-  return detail::dual_replay<Formulation, Vehicle, Atmosphere, Law, D>(v, env, law, terms, log).run();
+                          const dual_vehicle_terms<D, max_phases_of<Vehicle>>& terms, const step_log& log,
+                          const std::optional<basic_initial_condition<D>>& start = std::nullopt,
+                          std::size_t phase_limit = std::numeric_limits<std::size_t>::max()) {
+  return detail::dual_replay<Formulation, Vehicle, Atmosphere, Law, D>(v, env, law, terms, log, start, phase_limit).run();
 }
 
 }  // namespace lvtraj::simulate
