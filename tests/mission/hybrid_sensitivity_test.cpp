@@ -6,6 +6,7 @@
 #include "central_differences.hpp"
 #include "lvtraj/mission/hybrid.hpp"
 #include "lvtraj/mission/max_payload.hpp"
+#include "lvtraj/optimize/feasibility.hpp"
 #include "lvtraj/vehicles/vls1.hpp"
 #include "lvtraj/vehicles/vls_alfa.hpp"
 
@@ -44,6 +45,17 @@ void expect_mode_i_agrees(const mission::hybrid_setup<Vehicle, atmosphere::us76>
   x << 5.0 * deg, -1.2, coast, 0.95 * p.full_burn();
   h << 1e-3, 1e-2, 1.0, 1.0;
   expect_central_differences_agree(p, x, h);
+  // Its feasibility problem (the hybrid method's Newton shooting) hands on the same Jacobian, with f = 0.
+  using exact = mission::with_flight_derivatives<mode_i<Vehicle, CoastIndex>>;
+  const exact pe(p);
+  const optimize::feasibility_problem<exact> shooting(pe);
+  static_assert(optimize::provides_derivatives<optimize::feasibility_problem<exact>>);
+  typename exact::variables g;
+  optimize::stacked_jacobian<exact> J;
+  ASSERT_TRUE(shooting.derivatives(x, g, J));
+  EXPECT_EQ(g, exact::variables::Zero());
+  EXPECT_EQ(J, mission::differentiate(p, x).jacobian);  // the same replay: bit for bit
+  EXPECT_FALSE(exact(p, false).derivatives(x, g, J));  // switched off: the optimiser takes finite differences
 }
 /// Mode (ii) likewise; steps 1 kg, 1e-3 rad, 1e-2, 1 s.
 template <std::size_t CoastIndex, class Vehicle>

@@ -253,13 +253,16 @@ template <class Problem>
 /// A mission problem that hands the optimiser its exact derivatives (optimize::provides_derivatives): the same
 /// problem, whose derivatives() flies once and replays the flight in dual numbers (differentiate()). Where the
 /// composition or the point is not supported it returns false, and the optimiser takes finite differences there.
+/// With `exact = false` it always declines: the same types solved with finite differences (a baseline, or a switch
+/// at run time such as hybrid_options::exact_derivatives).
 template <class Problem>
 class with_flight_derivatives : public Problem {
  public:
-  explicit with_flight_derivatives(Problem p) : Problem(std::move(p)) {}
+  explicit with_flight_derivatives(Problem p, bool exact = true) : Problem(std::move(p)), exact_(exact) {}
 
   bool derivatives(const typename Problem::variables& x, typename Problem::variables& gradient,
                    optimize::stacked_jacobian<Problem>& jacobian) const {
+    if (!exact_) return false;
     if constexpr (Problem::num_inequalities > 0) {
       return false;  // path constraints are not differentiated (mission/sensitivity.hpp)
     } else {
@@ -270,6 +273,9 @@ class with_flight_derivatives : public Problem {
       return true;
     }
   }
+
+ private:
+  bool exact_ = true;
 };
 
 }  // namespace lvtraj::mission

@@ -2,7 +2,8 @@
 /// \file The feasibility problem of a constrained problem: the same variables, bounds, constraints and inequalities
 /// with a zero objective. Solved by gradient_projection it is Jacob's restoration alone (minimum-norm Gauss-Newton
 /// steps on c(x) = 0 and on the violated or active g(x) <= 0): Newton shooting on the constraints, used to put a
-/// stochastic (PSO) point onto the constraints before the objective is optimised.
+/// stochastic (PSO) point onto the constraints before the objective is optimised. Where P gives its own
+/// derivatives (provides_derivatives), so does this problem: P's Jacobian, and a zero gradient.
 #include "lvtraj/optimize/concepts.hpp"
 
 namespace lvtraj::optimize {
@@ -31,6 +32,14 @@ class feasibility_problem {
     double ignored = 0.0;
     if (!evaluate_problem(p_, x, ignored, c, g)) return false;
     f = 0.0;
+    return true;
+  }
+  /// P's Jacobian of [c; g] at x (the constraints are P's) and the zero objective's gradient.
+  bool derivatives(const variables& x, variables& gradient, stacked_jacobian<P>& jacobian) const
+    requires provides_derivatives<P>
+  {
+    if (!p_.derivatives(x, gradient, jacobian)) return false;
+    gradient.setZero();  // f = 0
     return true;
   }
 
