@@ -1,6 +1,7 @@
 // Issue 4: the hybrid method's cost. PSO wall time for the VLS-Alfa indirect phase (mode (i): coast + final burn
 // under the costate-free law, resumed from the coast start) with 1 and 2 threads, and the whole hybrid run
-// (direct method, PSO, Newton shooting, both polishes, the zero-margin secant) for VLS-1 and VLS-Alfa.
+// (direct method, PSO, Newton shooting, both polishes, the zero-margin secant) for VLS-1 and VLS-Alfa, with finite
+// differences (the baseline) and with the flights' exact derivatives (issue 12).
 #include <benchmark/benchmark.h>
 
 #include <lvtraj/mission/hybrid.hpp>
@@ -69,23 +70,38 @@ void BM_pso_vls_alfa_indirect(benchmark::State& state) {
 BENCHMARK(BM_pso_vls_alfa_indirect)->Name("hybrid/pso_vls_alfa_indirect/threads")->Arg(1)->Arg(2)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
+/// Args: threads (the swarm's), exact derivatives (0: finite differences, the baseline; 1: mission/sensitivity.hpp)
+/// in the shooting and the polishes. CPU time is the process's: the finite differences run on a pool of their own
+/// (noise_based_options: every core), the exact derivatives on the calling thread. Counters per run: the swarm's flights, the solves' evaluations (flights, finite
+/// differences included) and derivative calls (a flight and its dual-number replay each).
 template <class Case, std::size_t CoastIndex>
 void run_hybrid(benchmark::State& state, const Case& c) {
   mission::hybrid_options o;
   o.threads = static_cast<int>(state.range(0));
+  o.exact_derivatives = state.range(1) != 0;
+  double swarm = 0.0, evaluations = 0.0, derivative_calls = 0.0;
   for (auto _ : state) {
     const auto d = mission::maximise_payload(c.direct, c.x);  // the direct method is part of the hybrid run
     const auto setup = Case::make_setup(c.direct, d.x, c.setup.coast_phase);
     const auto h = mission::hybrid_method<F, CoastIndex>(setup, o);
     benchmark::DoNotOptimize(h.payload_depletion);
+    if (!h.converged()) state.SkipWithError("not converged");
+    swarm = static_cast<double>(h.swarm.evaluations);
+    evaluations = h.polish_work.evaluations;
+    derivative_calls = h.polish_work.derivative_calls;
   }
   state.SetItemsProcessed(state.iterations());  // items = complete hybrid runs
+  state.counters["swarm_flights"] = swarm;
+  state.counters["solve_evaluations"] = evaluations;
+  state.counters["derivative_calls"] = o.exact_derivatives ? derivative_calls : 0.0;  // declined calls are not work
 }
 void BM_hybrid_vls1(benchmark::State& state) { run_hybrid<prepared<vls1::type, vls1::coast_index>, vls1::coast_index>(state, vls1_case()); }
 void BM_hybrid_vls_alfa(benchmark::State& state) {
   run_hybrid<prepared<alfa::type, alfa::coast_index>, alfa::coast_index>(state, alfa_case());
 }
-BENCHMARK(BM_hybrid_vls1)->Name("hybrid/total_vls1/threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_hybrid_vls_alfa)->Name("hybrid/total_vls_alfa/threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_hybrid_vls1)->Name("hybrid/total_vls1")->ArgNames({"threads", "exact"})->ArgsProduct({{1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_hybrid_vls_alfa)->Name("hybrid/total_vls_alfa")->ArgNames({"threads", "exact"})->ArgsProduct({{1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace

@@ -141,10 +141,16 @@ def main(paths, statistic="min"):
         a, b = seconds(h1, "real_time"), seconds(h2, "real_time")
         p(f"VLS-Alfa indirect-phase PSO: {a * 1e3:.1f} ms (1 thread), {b * 1e3:.1f} ms (2 threads), "
           f"parallel efficiency {a / (2 * b):.2f}")
-    for n in ("hybrid/total_vls1/threads/2", "hybrid/total_vls_alfa/threads/2"):
-        b = get(n)
+    for n in ("hybrid/total_vls1", "hybrid/total_vls_alfa"):
+        fd, exact = get(f"{n}/threads:1/exact:0"), get(f"{n}/threads:1/exact:1")
+        if fd is not None and exact is not None:
+            a, b = seconds(fd, "cpu_time"), seconds(exact, "cpu_time")
+            p(f"{n}, 1 thread: {a * 1e3:.1f} ms CPU with finite differences, {b * 1e3:.1f} ms with exact derivatives "
+              f"({a / b:.2f}x); solve evaluations {fd['solve_evaluations']:.0f} / {exact['solve_evaluations']:.0f}, "
+              f"derivative calls {exact['derivative_calls']:.0f}")
+        b = get(f"{n}/threads:2/exact:1")
         if b is not None:
-            p(f"{n}: {seconds(b, 'real_time') * 1e3:.1f} ms per complete hybrid run")
+            p(f"{n}/threads:2: {seconds(b, 'real_time') * 1e3:.1f} ms per complete hybrid run")
     print("\n".join(out))
 
 

@@ -29,6 +29,7 @@
 #include "lvtraj/control/costate_free.hpp"
 #include "lvtraj/control/polynomial_pitch.hpp"
 #include "lvtraj/mission/problem.hpp"
+#include "lvtraj/mission/sensitivity.hpp"
 #include "lvtraj/mission/solve.hpp"  // noise_based_options
 #include "lvtraj/optimize/feasibility.hpp"
 #include "lvtraj/optimize/gradient_projection.hpp"
@@ -169,6 +170,10 @@ struct hybrid_options {
   int max_polish_restarts = 2;
   int max_secant_steps = 8;        ///< for mode (i)'s zero-margin payload
   double margin_tolerance = 1e-3;  ///< [kg] |margin| at which the secant stops
+  /// Newton shooting and the polishes take the flights' exact derivatives (mission/sensitivity.hpp: one flight and
+  /// one dual-number replay a gradient) instead of finite differences (2-4 flights a variable). Same optimum
+  /// (BENCHMARKS.md, "Exact derivatives in the hybrid method").
+  bool exact_derivatives = true;
 };
 
 /// What the hybrid method returns.
@@ -189,10 +194,20 @@ struct hybrid_result {
   double zero_margin_residual = 0.0;  ///< [kg] |margin| at payload_zero_margin
   int secant_steps = 0;
   std::array<double, 3> residuals_i{}, residuals_ii{};  ///< [m, m/s, m/s]
+  /// Every gradient-projection solve's work (shooting, polishes, restarts, secant steps, mode (ii)); the swarm's
+  /// flights are swarm.evaluations.
+  solver_work polish_work{};
   [[nodiscard]] bool converged() const noexcept { return mode_i.converged() && mode_ii.converged(); }
 };
 
 namespace detail {
+
+/// Both modes as the hybrid method solves them: with their flights' derivatives (declined with
+/// hybrid_options::exact_derivatives off, and the optimiser takes finite differences).
+template <class Formulation, class Vehicle, class Atmosphere, std::size_t CoastIndex>
+using mode_i_problem = with_flight_derivatives<min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>>;
+template <class Formulation, class Vehicle, class Atmosphere, std::size_t CoastIndex>
+using mode_ii_problem = with_flight_derivatives<max_payload_depletion_problem<Formulation, Vehicle, Atmosphere, CoastIndex>>;
 
 /// The hybrid method from mode (i)'s starting points: `make_starts(p1, out)` gives them (a non-empty sequence, e.g.
 /// from a swarm it runs and records in out.swarm); then steps 2-4 of hybrid_method: the shooting and polish of mode
@@ -200,13 +215,16 @@ namespace detail {
 template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosphere, class MakeStarts>
 [[nodiscard]] auto hybrid_from_starts(const hybrid_setup<Vehicle, Atmosphere>& setup, const hybrid_options& opt,
                                       MakeStarts&& make_starts) {
-  using P1 = min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
-  using P2 = max_payload_depletion_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
+  using P1 = mode_i_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
+  using P2 = mode_ii_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
+  const auto mode_i_at = [&](double payload) {
+    return P1(typename P1::base_problem(setup, payload, opt.bounds), opt.exact_derivatives);
+  };
   if (opt.max_starts < 1) throw invalid_input("hybrid.max_starts", opt.max_starts, ">= 1");
   if (opt.max_polish_restarts < 0) throw invalid_input("hybrid.max_polish_restarts", opt.max_polish_restarts, ">= 0");
   hybrid_result<P1, P2> out;
   out.direct_payload = setup.vehicle.payload_mass;
-  const P1 p1(setup, out.direct_payload, opt.bounds);
+  const P1 p1 = mode_i_at(out.direct_payload);
   const auto starts = make_starts(p1, out);
   const double rtol = setup.flight.relative_tolerance;
   const typename P1::variables scale1{0.1, 0.1, 100.0, 10.0};
@@ -221,12 +239,13 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
     const auto& x0 = starts[static_cast<std::size_t>(k)];
     out.starts = k + 1;
     const auto onto = optimize::gradient_projection<F1>(f1, of).solve(x0);
+    out.polish_work.add(onto);
     if (!onto.converged()) continue;
-    out.mode_i = polish(p1, o1, onto.x, opt.max_polish_restarts);
+    out.mode_i = polish(p1, o1, onto.x, opt.max_polish_restarts, &out.polish_work);
     polished = true;
   }
   // No start reached the constraints: the polish's own restoration from the first start; its status says why.
-  if (!polished) out.mode_i = polish(p1, o1, starts.front(), opt.max_polish_restarts);
+  if (!polished) out.mode_i = polish(p1, o1, starts.front(), opt.max_polish_restarts, &out.polish_work);
   out.margin = p1.margin(out.mode_i.x);
   out.propellant_used = out.mode_i.f;
   for (int k = 0; k < 3; ++k) out.residuals_i[k] = out.mode_i.c[k];
@@ -240,10 +259,10 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
   typename P1::variables x = out.mode_i.x, x_prev = x;  // the last two feasible solutions, at p_last, p_prev
   double p_last = pa, p_prev = pa;
   for (out.secant_steps = 0; out.mode_i.converged() && out.secant_steps < opt.max_secant_steps; ++out.secant_steps) {
-    const P1 pk(setup, pb, opt.bounds);
+    const P1 pk = mode_i_at(pb);
     typename P1::variables xk = x;
     xk[3] = std::min(xk[3], pk.full_burn());
-    const auto sk = polish(pk, o1, xk, opt.max_polish_restarts);
+    const auto sk = polish(pk, o1, xk, opt.max_polish_restarts, &out.polish_work);
     if (!sk.converged()) break;  // beyond the zero: keep the last estimate
     x_prev = x;
     p_prev = p_last;
@@ -264,7 +283,7 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
   out.zero_margin_residual = std::abs(last_margin);
 
   // Mode (ii), polished from mode (i) at its zero-margin payload.
-  const P2 p2(setup, opt.bounds);
+  const P2 p2(typename P2::base_problem(setup, opt.bounds), opt.exact_derivatives);
   // Its start: mode (i)'s solution path extrapolated to the zero like the payload, x(p) linear through the last
   // two feasible solutions.
   const double w = p_last != p_prev ? (estimate - p_last) / (p_last - p_prev) : 0.0;
@@ -275,7 +294,7 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
   // floor under ||P g|| near 1e-3 (measured on VLS-Alfa: the polish stalls at 7e-4 to 8e-4 otherwise); started
   // at mode (i)'s extrapolated zero-margin solution it stops within 0.004 kg of it (measured, seeds 1-20).
   o2.optimality_tolerance *= 20.0;
-  out.mode_ii = polish(p2, o2, x2, opt.max_polish_restarts);
+  out.mode_ii = polish(p2, o2, x2, opt.max_polish_restarts, &out.polish_work);
   out.payload_depletion = out.mode_ii.x[0];
   for (int k = 0; k < 3; ++k) out.residuals_ii[k] = out.mode_ii.c[k];
   return out;
@@ -308,7 +327,7 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
 template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosphere, class Progress = optimize::no_progress>
 [[nodiscard]] auto hybrid_method(const hybrid_setup<Vehicle, Atmosphere>& setup, const hybrid_options& opt = {},
                                  Progress&& progress = {}) {
-  using P1 = min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
+  using P1 = detail::mode_i_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;
   // Mode (i) at the direct payload: PSO (global), then the polish.
   return detail::hybrid_from_starts<Formulation, CoastIndex>(setup, opt, [&](const P1& p1, auto& out) {
     // Constriction PSO with a ring topology: on VLS-1 it gets 3-10x closer to the thin feasible set than SPSO-2011

@@ -258,6 +258,7 @@ template <class Problem>
 template <class Problem>
 class with_flight_derivatives : public Problem {
  public:
+  using base_problem = Problem;
   explicit with_flight_derivatives(Problem p, bool exact = true) : Problem(std::move(p)), exact_(exact) {}
 
   bool derivatives(const typename Problem::variables& x, typename Problem::variables& gradient,

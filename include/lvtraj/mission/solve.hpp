@@ -54,14 +54,28 @@ template <class Problem>
 /// short (iteration limit, stalled) and restarts remain: on VLS-Alfa the metric built along the curved valley of the
 /// hybrid mode (i) crawls (200 iterations, ||P g|| 4e-3) while a restart converges in 20-45 iterations; a solve
 /// that converges the first time is untouched.
+/// The work of several solves: evaluations (flights, finite differences included) and derivative calls.
+struct solver_work {
+  int evaluations = 0;
+  int derivative_calls = 0;  ///< the problem's derivatives() (provides_derivatives), declined ones included
+  template <class Summary>
+  void add(const Summary& s) {
+    evaluations += s.function_evaluations;
+    derivative_calls += s.derivative_evaluations;
+  }
+};
+
+/// \param work  where the work of every solve, restarts included, is added (if given)
 template <class Problem>
 [[nodiscard]] auto polish(const Problem& p, const typename optimize::gradient_projection<Problem>::options& o,
-                          const typename Problem::variables& x0, int max_restarts = 2) {
+                          const typename Problem::variables& x0, int max_restarts = 2, solver_work* work = nullptr) {
   using solver = optimize::gradient_projection<Problem>;
   using status = typename solver::status;
   auto s = solver(p, o).solve(x0);
+  if (work != nullptr) work->add(s);
   for (int k = 0; k < max_restarts && (s.status == status::iteration_limit || s.status == status::stalled); ++k) {
     s = solver(p, o).solve(s.x);
+    if (work != nullptr) work->add(s);
   }
   return s;
 }
