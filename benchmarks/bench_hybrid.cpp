@@ -74,7 +74,7 @@ BENCHMARK(BM_pso_vls_alfa_indirect)->Name("hybrid/pso_vls_alfa_indirect/threads"
 /// in the shooting and the polishes. CPU time is the process's: the finite differences run on a pool of their own
 /// (noise_based_options: every core), the exact derivatives on the calling thread. Counters per run: the swarm's flights, the solves' evaluations (flights, finite
 /// differences included) and derivative calls (a flight and its dual-number replay each).
-template <class Case, std::size_t CoastIndex>
+template <class Case, std::size_t CoastIndex, bool Swarm = true>
 void run_hybrid(benchmark::State& state, const Case& c) {
   mission::hybrid_options o;
   o.threads = static_cast<int>(state.range(0));
@@ -83,7 +83,7 @@ void run_hybrid(benchmark::State& state, const Case& c) {
   for (auto _ : state) {
     const auto d = mission::maximise_payload(c.direct, c.x);  // the direct method is part of the hybrid run
     const auto setup = Case::make_setup(c.direct, d.x, c.setup.coast_phase);
-    const auto h = mission::hybrid_method<F, CoastIndex>(setup, o);
+    const auto h = Swarm ? mission::hybrid_method<F, CoastIndex>(setup, o) : mission::direct_then_polish<F, CoastIndex>(setup, o);
     benchmark::DoNotOptimize(h.payload_depletion);
     if (!h.converged()) state.SkipWithError("not converged");
     swarm = static_cast<double>(h.swarm.evaluations);
@@ -99,9 +99,21 @@ void BM_hybrid_vls1(benchmark::State& state) { run_hybrid<prepared<vls1::type, v
 void BM_hybrid_vls_alfa(benchmark::State& state) {
   run_hybrid<prepared<alfa::type, alfa::coast_index>, alfa::coast_index>(state, alfa_case());
 }
+/// The same without the swarm (mission::direct_then_polish): the polish's share is the whole run.
+void BM_direct_then_polish_vls1(benchmark::State& state) {
+  run_hybrid<prepared<vls1::type, vls1::coast_index>, vls1::coast_index, false>(state, vls1_case());
+}
+void BM_direct_then_polish_vls_alfa(benchmark::State& state) {
+  run_hybrid<prepared<alfa::type, alfa::coast_index>, alfa::coast_index, false>(state, alfa_case());
+}
 BENCHMARK(BM_hybrid_vls1)->Name("hybrid/total_vls1")->ArgNames({"threads", "exact"})->ArgsProduct({{1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(BM_hybrid_vls_alfa)->Name("hybrid/total_vls_alfa")->ArgNames({"threads", "exact"})->ArgsProduct({{1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
+BENCHMARK(BM_direct_then_polish_vls1)->Name("hybrid/direct_then_polish_vls1")->ArgNames({"threads", "exact"})
+    ->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_direct_then_polish_vls_alfa)->Name("hybrid/direct_then_polish_vls_alfa")->ArgNames({"threads", "exact"})
+    ->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace

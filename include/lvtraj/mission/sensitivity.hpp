@@ -89,12 +89,36 @@ template <std::size_t I, class Vehicle>
   });
   return {first, last};
 }
-/// The running index of the sub-phase in which element I's coast is flown (a coast element's only sub-phase, a
-/// restartable stage's second).
+/// The running index of the sub-phase in which element I's coast is flown: a sequence's free coast
+/// (sequence::free_coast_phase), else the element's first sub-phase that ends a coast (a coast element's only one, a
+/// restartable stage's second); nullopt if it has none.
 template <std::size_t I, class Vehicle>
-[[nodiscard]] std::size_t coast_phase_of(const Vehicle& v) {
-  using element_type = std::decay_t<decltype(v.template element<I>())>;
-  return phases_of<I>(v).first + (std::is_same_v<element_type, vehicle::coast> ? 0 : 1);
+[[nodiscard]] std::optional<std::size_t> coast_phase_of(const Vehicle& v) {
+  const auto& el = v.template element<I>();
+  const std::size_t first = phases_of<I>(v).first;
+  if constexpr (requires { el.free_coast_phase(); }) {
+    return first + el.free_coast_phase();
+  } else {
+    std::optional<std::size_t> at;
+    std::size_t k = first;
+    el.for_each_phase([&](const auto& ph) {
+      if (!at && ph.end == vehicle::event_kind::coast_end) at = k;
+      ++k;
+    });
+    return at;
+  }
+}
+/// The running index of element I's final burn, the one final_burn_variable<I> cuts off: its last sub-phase that
+/// ends in a burnout or a cut-off (a sequence's last stage may have a coast after it); nullopt if it has none.
+template <std::size_t I, class Vehicle>
+[[nodiscard]] std::optional<std::size_t> final_burn_phase_of(const Vehicle& v) {
+  std::optional<std::size_t> at;
+  std::size_t k = phases_of<I>(v).first;
+  v.template element<I>().for_each_phase([&](const auto& ph) {
+    if (ph.end == vehicle::event_kind::burnout || ph.end == vehicle::event_kind::cutoff) at = k;
+    ++k;
+  });
+  return at;
 }
 
 }  // namespace detail
@@ -170,6 +194,7 @@ template <class Problem, class D, class Seed>
     auto terms = simulate::constant_terms<D>(plan->vehicle);
     D payload = plan->vehicle.payload_mass;
     D theta = plan->greenwich_sidereal_angle;
+    bool phases_found = true;
     detail::for_each_part_type(std::type_identity<C>{}, [&](auto tag, int offset) {
       using P = typename decltype(tag)::type;
       const D& xj = xd[static_cast<std::size_t>(offset)];
@@ -177,11 +202,18 @@ template <class Problem, class D, class Seed>
         terms.liftoff_mass = D(terms.liftoff_mass + unit(offset));  // m0 = payload + the rest
         payload = xj;
       } else if constexpr (detail::is_coast_variable<P>) {
-        terms.duration[detail::coast_phase_of<detail::element_of<P>>(plan->vehicle)] = xj;
+        const auto k = detail::coast_phase_of<detail::element_of<P>>(plan->vehicle);
+        if (k) terms.duration[*k] = xj;
+        else phases_found = false;
       } else if constexpr (detail::is_final_burn_variable<P>) {
-        // The cut-off is the last sub-phase's duration; what it leaves unburnt, m_p - mdot t_c, is jettisoned at its
+        // The cut-off is the final burn's duration; what it leaves unburnt, m_p - mdot t_c, is jettisoned at its
         // end (vehicle/elements.hpp): d drop / d t_c = -mdot (from below at depletion, the variable's upper bound).
-        const std::size_t k = detail::phases_of<detail::element_of<P>>(plan->vehicle).second;
+        const auto found = detail::final_burn_phase_of<detail::element_of<P>>(plan->vehicle);
+        if (!found) {
+          phases_found = false;
+          return;
+        }
+        const std::size_t k = *found;
         terms.duration[k] = xj;
         double mdot = 0.0;
         std::size_t i = 0;
@@ -195,6 +227,10 @@ template <class Problem, class D, class Seed>
         theta = D(theta + p.environment().planet.rotation_rate() * unit(offset));  // theta_g + omega_E delay
       }
     });
+    if (!phases_found) {  // a coast or final burn the replay cannot place
+      out.supported = false;
+      return out;
+    }
     // Where the flight starts, with its derivatives: the pad, a fixed state, or the replayed lower flight's end.
     dual_start start;
     if constexpr (std::is_same_v<Start, from_state>) {
