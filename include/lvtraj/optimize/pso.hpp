@@ -88,9 +88,18 @@
 /// ## Memory
 /// Every particle's x, v, personal best (fixed-size Eigen vectors) and the topology live in std::vectors sized once
 /// at the start of `solve`; an iteration allocates nothing (summary::personal_bests is filled once, at the end).
+///
+/// ## Layout
+///   - optimize/pso_options.hpp : options, the rule / topology / constraint-handling enumerations, their validation;
+///   - optimize/pso_summary.hpp : the result of solve;
+///   - optimize/pso.hpp         : this declaration, the ranking of points (Deb's rules, the penalty);
+///   - detail/pso_impl.hpp      : solve, the swarm's iteration;
+///   - detail/xoshiro.hpp       : the random generator;  detail/thread_pool.hpp : the threads.
 #include <lvtraj/core/error.hpp>
 #include <lvtraj/optimize/common.hpp>
 #include <lvtraj/optimize/concepts.hpp>
+#include <lvtraj/optimize/pso_options.hpp>
+#include <lvtraj/optimize/pso_summary.hpp>
 #include <lvtraj/optimize/detail/thread_pool.hpp>
 #include <lvtraj/optimize/detail/xoshiro.hpp>
 
@@ -101,14 +110,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <numbers>
-#include <sstream>
-#include <string>
 #include <utility>
 #include <vector>
 
 namespace lvtraj::optimize {
-
 
 /// Particle swarm optimiser for a `constrained_problem` P. Stateless apart from its options: `solve` is const and
 /// may be called concurrently on one solver object.
@@ -120,101 +125,21 @@ class particle_swarm {
   using vector_x = vector<num_variables>;
   using vector_c = vector<num_constraints>;
 
-  /// Velocity / position update rule.
-  enum class update_rule {
-    spso2011,     ///< Clerc 2012, SPSO-2011 descriptor (default).
-    constriction  ///< Clerc & Kennedy 2002, constriction coefficients.
-  };
-
-  /// Who informs whom (the "l" in the update).
-  enum class neighbourhood {
-    adaptive_random,  ///< Clerc 2012: each particle informs itself and K random particles; the links are redrawn
-                      ///< after every iteration in which the global best did not improve (default).
-    ring,             ///< lbest ring: informants i-1, i, i+1 (Bratton & Kennedy 2007).
-    global            ///< gbest: every particle informs every particle (Kennedy & Eberhart 1995).
-  };
-
-  /// How equality constraints rank particles (see the file comment).
-  enum class constraint_handling {
-    feasibility_rules,  ///< Deb 2000 rules with the Takahama–Sakai 2006 epsilon schedule (default).
-    exact_penalty       ///< rank by f + penalty_weight * viol.
-  };
+  using update_rule = swarm_update_rule;
+  using neighbourhood = swarm_neighbourhood;
+  using constraint_handling = swarm_constraint_handling;
 
   /// Why `solve` stopped (optimize/common.hpp): converged (stagnation with a feasible best), iteration_limit
   /// (with a feasible best), infeasible (no feasible point in max_iterations; with exact_penalty: the best point
   /// under phi is not within constraint_tolerance), stagnated_infeasible (settled without a feasible point, e.g.
   /// constraints that cannot be met in the box) or evaluation_failed (see max_failed_iterations).
   using status = optimize::status;
-
-  /// Solver settings. Defaults: SPSO-2011 (Clerc 2012).
-  struct options {
-    update_rule rule = update_rule::spso2011;
-    neighbourhood topology = neighbourhood::adaptive_random;
-    int swarm_size = 40;  ///< SPSO-2011 default (Clerc 2012); >= 1.
-    int informants = 3;   ///< K of the adaptive random topology (Clerc 2012); >= 1.
-    /// Inertia weight. SPSO-2011: w = 1/(2 ln 2) (Clerc 2012).
-    double w = 1.0 / (2.0 * std::numbers::ln2);
-    /// Cognitive / social coefficients. SPSO-2011: c1 = c2 = 1/2 + ln 2 (Clerc 2012).
-    double c1 = 0.5 + std::numbers::ln2;
-    double c2 = 0.5 + std::numbers::ln2;
-    /// |v_d| <= velocity_clamp * (u_d - l_d); > 0, +inf disables (Eberhart & Shi 2000: V_max = X_max).
-    double velocity_clamp = 1.0;
-
-    int max_iterations = 1000;       ///< >= 1; one iteration moves and evaluates the whole swarm.
-    /// Stop (converged, or stagnated_infeasible) after this many consecutive iterations in which neither the
-    /// reported best nor the swarm's best improved; 0 = off (then only max_iterations ends the run). Counted once
-    /// the epsilon schedule is over, i.e. after at most epsilon_max_iterations iterations.
-    int stagnation_iterations = 100;
-    /// An iteration improves a best if f decreases by more than function_tolerance * (1 + |f|) (or viol does, or
-    /// it becomes feasible). >= 0.
-    double function_tolerance = 1e-12;
-    int max_failed_iterations = 10;  ///< stop (evaluation_failed) if nothing succeeded after init + this; >= 0.
-
-    constraint_handling constraints = constraint_handling::feasibility_rules;
-    double constraint_tolerance = 1e-6;          ///< feasible iff max_i |c_i| / c_scale_i <= this; >= 0.
-    vector_c c_scale = vector_c::Ones();         ///< residual normalisation, each > 0.
-    double epsilon_fraction = 0.2;               ///< T_c / max_iterations, in [0, 1] (Takahama & Sakai 2006).
-    /// T_c is at most this, >= 0: Takahama & Sakai 2006 use T_c = 1000 whatever the budget. Without a cap, a huge
-    /// max_iterations (1e9) made a schedule of 2e8 iterations that eps crawled through, stagnation uncounted.
-    int epsilon_max_iterations = 1000;
-    double epsilon_exponent = 5.0;               ///< cp, >= 0 (Takahama & Sakai 2006).
-    double penalty_weight = 10.0;                ///< exact_penalty only; > 0 (see the file comment).
-
-    int threads = 1;                       ///< >= 1; capped at swarm_size. Never changes the result.
-    std::uint64_t seed = 0x5EED5EED5EEDULL;
-
-    /// Clerc & Kennedy 2002 constriction PSO (w = chi = 0.7298, c1 = c2 = 1.49618) with the ring topology and 50
-    /// particles of Bratton & Kennedy 2007.
-    static options constriction() {
-      options o;
-      o.rule = update_rule::constriction;
-      o.topology = neighbourhood::ring;
-      o.swarm_size = 50;
-      o.w = 0.7298;
-      o.c1 = o.c2 = 1.49618;
-      return o;
-    }
-  };
-
-  /// Result of a solve. If no evaluation succeeded, x and c are NaN, f and violation +inf.
-  struct summary {
-    typename particle_swarm::status status = particle_swarm::status::evaluation_failed;
-    vector_x x = vector_x::Constant(std::numeric_limits<double>::quiet_NaN());  ///< best point
-    double f = std::numeric_limits<double>::infinity();                         ///< f(x)
-    vector_c c = vector_c::Constant(std::numeric_limits<double>::quiet_NaN());  ///< c(x)
-    double violation = std::numeric_limits<double>::infinity();  ///< max_i |c_i(x)| / c_scale_i
-    bool feasible = false;                                       ///< violation <= constraint_tolerance
-    int iterations = 0;                                          ///< swarm updates performed
-    long long evaluations = 0;                                   ///< calls to evaluate
-    long long failed_evaluations = 0;                            ///< of which failed
-    /// The final swarm's personal bests, best first (Deb's rules at constraint_tolerance, or phi; ties to the
-    /// lower particle index); failed particles last. Starting points for a multi-start local solver.
-    std::vector<vector_x> personal_bests;
-  };
+  using options = particle_swarm_options<num_constraints>;
+  using summary = particle_swarm_summary<num_variables, num_constraints>;
 
   particle_swarm() = default;
   /// \throws lvtraj::invalid_input naming the first invalid option.
-  explicit particle_swarm(const options& opts) : opts_(opts) { validate(opts_); }
+  explicit particle_swarm(const options& opts) : opts_(opts) { detail::validate_options(opts_); }
 
   [[nodiscard]] const options& settings() const noexcept { return opts_; }
 
@@ -239,32 +164,6 @@ class particle_swarm {
     rank now, best;    // rank of x and of p
     detail::xoshiro256ss rng;
   };
-
-  static void validate(const options& o) {
-#define LVTRAJ_PSO_OPTION(field) "particle_swarm::options::" #field, o.field
-    const auto at_least_one = [](const char* field, int v) {
-      if (v < 1) throw invalid_input(std::string("particle_swarm::options::") + field, v, ">= 1");
-    };
-    at_least_one("swarm_size", o.swarm_size);
-    at_least_one("threads", o.threads);
-    at_least_one("max_iterations", o.max_iterations);
-    at_least_one("informants", o.informants);
-    check::non_negative(LVTRAJ_PSO_OPTION(stagnation_iterations));
-    check::non_negative(LVTRAJ_PSO_OPTION(max_failed_iterations));
-    check::non_negative(LVTRAJ_PSO_OPTION(epsilon_max_iterations));
-    check::non_negative(LVTRAJ_PSO_OPTION(w));
-    check::non_negative(LVTRAJ_PSO_OPTION(c1));
-    check::non_negative(LVTRAJ_PSO_OPTION(c2));
-    if (!(o.velocity_clamp > 0.0))
-      throw invalid_input("particle_swarm::options::velocity_clamp", o.velocity_clamp, "> 0 (or +inf)");
-    check::non_negative(LVTRAJ_PSO_OPTION(function_tolerance));
-    check::non_negative(LVTRAJ_PSO_OPTION(constraint_tolerance));
-    check::in_range(LVTRAJ_PSO_OPTION(epsilon_fraction), 0.0, 1.0);
-    check::non_negative(LVTRAJ_PSO_OPTION(epsilon_exponent));
-    check::positive(LVTRAJ_PSO_OPTION(penalty_weight));
-#undef LVTRAJ_PSO_OPTION
-    detail::check_scales("particle_swarm::options::c_scale", o.c_scale);
-  }
 
   /// Deb's rules at level eps (Deb 2000; epsilon-level comparison of Takahama & Sakai 2006), or the penalty phi.
   bool better(const rank& a, const rank& b, double eps) const noexcept {

@@ -1,111 +1,203 @@
 #pragma once
-/// \file Small dense kernels for gradient_projection: Cholesky factorisation, triangular solves and a
-/// one-sided-Jacobi pseudo-inverse, on fixed-size Eigen storage.
-///
-/// Written as plain loops rather than Eigen's LLT / CompleteOrthogonalDecomposition because the matrices are tiny
-/// (N <= ~50, M <= ~10), the Eigen decompositions cost several seconds of compile time per (N, M) instantiation,
-/// and GCC 12 reports false -Warray-bounds positives inside Eigen's COD for M = 1. Nothing here allocates.
-#include <Eigen/Core>
+/// \file gradient_projection<P>'s definitions (declared, with the method documented, in gradient_projection.hpp):
+/// solve(), the iteration of steps 1-5 with the restoration phase (Jacob 1972), and the finite differences of
+/// step 1 (N&W §8.1), run on the thread pool.
+#include <lvtraj/optimize/gradient_projection.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace lvtraj::optimize::detail {
+namespace lvtraj::optimize {
 
-/// In-place Cholesky A = L L' (Golub & Van Loan, Algorithm 4.2.1): the lower triangle of `a` receives L, the
-/// strict upper triangle is zeroed. Returns false if A is not (numerically) positive definite.
-template <int N>
-bool cholesky_in_place(Eigen::Matrix<double, N, N>& a) {
-  for (int j = 0; j < N; ++j) {
-    double d = a(j, j);
-    for (int k = 0; k < j; ++k) d -= a(j, k) * a(j, k);
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    d = std::sqrt(d);
-    a(j, j) = d;
-    for (int i = j + 1; i < N; ++i) {
-      double s = a(i, j);
-      for (int k = 0; k < j; ++k) s -= a(i, k) * a(j, k);
-      a(i, j) = s / d;
-      a(j, i) = 0.0;
+/// The iteration (see the file comment of gradient_projection.hpp): derivatives, BFGS update, QP step, line search,
+/// and the restoration phase when the violation stops halving.
+template <constrained_problem P>
+template <class Callback>
+typename gradient_projection<P>::summary gradient_projection<P>::solve(const variables& x0, Callback&& callback) {
+  lo_ = problem_.lower_bounds();
+  hi_ = problem_.upper_bounds();
+  this->start(x0);
+  summary out;
+  const auto counted = [this](const variables& x, double& f, rows& c) { return evaluate(x, f, c); };
+  if (!evaluate(x_, f_, c_)) {
+    this->fill(out, status::evaluation_failed, 0, std::numeric_limits<double>::quiet_NaN());
+    out.f = std::numeric_limits<double>::quiet_NaN();
+    out.c.setConstant(std::numeric_limits<double>::quiet_NaN());
+    out.g.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return out;
+  }
+
+  bool have_step = false;  // s_, g_prev_, J_prev_, lambda_prev_ describe the last step (for BFGS)
+  bool restoring = false;  // in a restoration phase: steps reduce ||c||_1 only
+  bool give_up = false;    // the restoration phase failed: report infeasible at this (differentiated) point
+  int stall_count = 0, restoration_steps = 0;
+  double reference_violation = this->violation_inf(c_);
+  double violation = 0.0;
+  int k = 0;
+  for (;; ++k) {
+    violation = this->violation_inf(c_);
+    if (!differentiate()) {
+      this->pg_norm_ = std::numeric_limits<double>::quiet_NaN();
+      this->lambda_ls_.setConstant(std::numeric_limits<double>::quiet_NaN());
+      this->fill(out, status::evaluation_failed, k, violation);
+      return out;
     }
-  }
-  return true;
-}
+    if (have_step && opts_.quasi_newton) this->bfgs_update();
+    this->compute_step(false);
+    this->compute_optimality();
+    callback(k, f_, violation);
 
-/// x <- L^-1 x, L lower triangular (forward substitution), for every column of x.
-template <int N, int C>
-void solve_lower_in_place(const Eigen::Matrix<double, N, N>& l, Eigen::Matrix<double, N, C>& x) {
-  for (int c = 0; c < x.cols(); ++c) {
-    for (int i = 0; i < N; ++i) {
-      double s = x(i, c);
-      for (int k = 0; k < i; ++k) s -= l(i, k) * x(k, c);
-      x(i, c) = s / l(i, i);
+    if (this->pg_norm_ <= opts_.optimality_tolerance && violation <= opts_.constraint_tolerance) break;
+    if (give_up) return finish(out, give_up_status(violation), k, violation);
+    if (k >= opts_.max_iterations) return finish(out, status::iteration_limit, k, violation);
+    // Stationary point of the squared violation that is not feasible (locally infeasible problem).
+    if (R > 0 && violation > opts_.constraint_tolerance &&
+        this->infeasibility_gradient_ <= opts_.infeasibility_tolerance * violation)
+      return finish(out, status::infeasible, k, violation);
+    // The violation must halve every restoration_trigger iterations while it is above the tolerance, otherwise
+    // a restoration phase (Jacob's restoration steps alone) takes over.
+    if (violation <= opts_.constraint_tolerance || violation <= 0.5 * reference_violation) {
+      reference_violation = std::max(violation, opts_.constraint_tolerance);
+      stall_count = 0;
+      restoring = false;
+    } else if (!restoring && ++stall_count >= opts_.restoration_trigger) {
+      restoring = true;
+      restoration_steps = 0;
     }
-  }
-}
 
-/// x <- L^-T x, L lower triangular (back substitution with L').
-template <int N>
-void solve_lower_transpose_in_place(const Eigen::Matrix<double, N, N>& l, Eigen::Matrix<double, N, 1>& x) {
-  for (int i = N - 1; i >= 0; --i) {
-    double s = x(i);
-    for (int k = i + 1; k < N; ++k) s -= l(k, i) * x(k);
-    x(i) = s / l(i, i);
-  }
-}
-
-/// Moore-Penrose pseudo-inverse of J (M x N), given jt = J' (N x M), from the SVD of J' by one-sided Jacobi (Hestenes; Golub & Van
-/// Loan §8.6.3): A V = W with orthogonal columns, sigma_j = ||W_j||, J^+ = sum_j W_j V_j' / sigma_j^2 over the
-/// sigma_j > rank_tolerance * sigma_max. Full accuracy (no J J' squaring); a zero J gives a zero J^+.
-/// `w` (N x M) and `v` (M x M) are workspace. Returns the numerical rank.
-template <int N, int M>
-int pseudo_inverse(const Eigen::Matrix<double, N, M>& jt, double rank_tolerance, Eigen::Matrix<double, N, M>& pinv,
-                   Eigen::Matrix<double, N, M>& w, Eigen::Matrix<double, M, M>& v) {
-  w = jt;
-  v.setIdentity();
-  constexpr double eps = std::numeric_limits<double>::epsilon();
-  for (int sweep = 0; sweep < 60; ++sweep) {
-    bool rotated = false;
-    for (int p = 0; p < M - 1; ++p) {
-      for (int q = p + 1; q < M; ++q) {
-        const double alpha = w.col(p).squaredNorm();
-        const double beta = w.col(q).squaredNorm();
-        const double gamma = w.col(p).dot(w.col(q));
-        if (!(std::abs(gamma) > eps * std::sqrt(alpha * beta))) continue;
-        rotated = true;
-        const double zeta = (beta - alpha) / (2.0 * gamma);
-        const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
-        const double cs = 1.0 / std::sqrt(1.0 + t * t);
-        const double sn = cs * t;
-        for (int i = 0; i < N; ++i) {
-          const double wp = w(i, p), wq = w(i, q);
-          w(i, p) = cs * wp - sn * wq;
-          w(i, q) = sn * wp + cs * wq;
-        }
-        for (int i = 0; i < M; ++i) {
-          const double vp = v(i, p), vq = v(i, q);
-          v(i, p) = cs * vp - sn * vq;
-          v(i, q) = sn * vp + cs * vq;
-        }
+    bool accepted = false;
+    if (!restoring) {
+      this->remember_step_origin();
+      this->update_penalty();
+      accepted = this->line_search(1.0, this->mu_, counted);
+      if (!accepted && opts_.quasi_newton && !this->b_fresh_) {  // a poor metric: restart from Jacob's step
+        this->B_.setIdentity();
+        this->b_fresh_ = true;
+        this->compute_step(false);
+        this->remember_step_origin();
+        this->update_penalty();
+        accepted = this->line_search(1.0, this->mu_, counted);
       }
+      have_step = accepted;
     }
-    if (!rotated) break;
-  }
-  double sigma_max = 0.0;
-  for (int k = 0; k < M; ++k) sigma_max = std::max(sigma_max, w.col(k).norm());
-  pinv.setZero();
-  int rank = 0;
-  for (int k = 0; k < M; ++k) {
-    const double s2 = w.col(k).squaredNorm();
-    if (!(sigma_max > 0.0) || !(std::sqrt(s2) > rank_tolerance * sigma_max)) continue;
-    ++rank;
-    for (int c = 0; c < M; ++c) {
-      const double scale = v(c, k) / s2;
-      for (int i = 0; i < N; ++i) pinv(i, c) += w(i, k) * scale;
+    if (!accepted && R > 0 && violation > opts_.constraint_tolerance) {
+      this->compute_step(true);  // minimum-norm (Gauss-Newton) restoration step on the violation (Jacob 1972)
+      accepted = this->line_search(0.0, 1.0, counted);
+      have_step = false;
+      if (restoring && accepted && ++restoration_steps >= opts_.restoration_trigger &&
+          this->violation_inf(c_) > 0.5 * reference_violation)
+        give_up = true;
     }
+    if (!accepted) return finish(out, give_up_status(violation), k, violation);
   }
-  return rank;
+  return finish(out, status::converged, k, violation);
 }
 
-}  // namespace lvtraj::optimize::detail
+template <constrained_problem P>
+bool gradient_projection<P>::evaluate_point(const variables& x, double& f, rows& c) const {
+  if constexpr (K == 0) {
+    if (!problem_.evaluate(x, f, c)) return false;
+  } else {
+    constraints ce;
+    inequalities gi;
+    if (!problem_.evaluate(x, f, ce, gi)) return false;
+    if constexpr (M > 0) c.template head<M>() = ce;
+    c.template tail<K>() = gi;
+  }
+  if constexpr (R > 0) {
+    if (!c.allFinite()) return false;
+  }
+  return std::isfinite(f);
+}
+
+template <constrained_problem P>
+bool gradient_projection<P>::probe(int i, double v, double& f, rows& c, int& evaluations) const {
+  variables x = x_;
+  x(i) = v;
+  ++evaluations;
+  return evaluate_point(x, f, c);
+}
+
+template <constrained_problem P>
+bool gradient_projection<P>::partial(int i, double h, double& gi, rows& ji, int& evaluations) const {
+  const double xi = x_(i);
+  const bool up = xi + h <= hi_(i);
+  const bool down = xi - h >= lo_(i);
+  double f1 = 0.0, f2 = 0.0;
+  rows c1, c2;
+  const auto one_sided = [&](double xp, double fp, const rows& cp) {
+    const double step = xp - xi;  // the representable difference
+    gi = (fp - f_) / step;        // forward / backward difference (N&W eq. 8.1)
+    ji = (cp - c_) / step;
+    return true;
+  };
+  if (opts_.differences == difference_scheme::central) {
+    if (up && down) {
+      const double xp = xi + h, xm = xi - h;
+      const bool okp = probe(i, xp, f1, c1, evaluations);
+      const bool okm = probe(i, xm, f2, c2, evaluations);
+      if (okp && okm) {
+        gi = (f1 - f2) / (xp - xm);  // central difference (N&W eq. 8.7)
+        ji = (c1 - c2) / (xp - xm);
+        return true;
+      }
+      if (okp) return one_sided(xp, f1, c1);
+      if (okm) return one_sided(xm, f2, c2);
+      return false;
+    }
+    // Within h of a bound (the box is >= 4h wide): one-sided three-point formula, also O(h^2).
+    const double sgn = up ? 1.0 : -1.0;
+    const double x1 = xi + sgn * h, x2 = xi + 2.0 * sgn * h;
+    const bool ok1 = probe(i, x1, f1, c1, evaluations);
+    if (ok1 && probe(i, x2, f2, c2, evaluations)) {
+      const double step = x1 - xi;
+      gi = (-3.0 * f_ + 4.0 * f1 - f2) / (2.0 * step);  // f'(x) = (-3 f0 + 4 f1 - f2) / 2h + O(h^2)
+      ji = (-3.0 * c_ + 4.0 * c1 - c2) / (2.0 * step);
+      return true;
+    }
+    if (ok1) return one_sided(x1, f1, c1);
+    return false;
+  }
+  // Forward differences; backward at the upper bound or where the forward point fails.
+  if (up && probe(i, xi + h, f1, c1, evaluations)) return one_sided(xi + h, f1, c1);
+  if (down && probe(i, xi - h, f1, c1, evaluations)) return one_sided(xi - h, f1, c1);
+  return false;
+}
+
+/// Finite differences (N&W §8.1) run on the pool: thread t takes the variables i = t, t + T, ... (a static
+/// partition), each stopping at its first variable that cannot be differenced.
+template <constrained_problem P>
+bool gradient_projection<P>::differentiate() {
+  if constexpr (provides_derivatives<P>) {
+    ++this->ndev_;
+    if (problem_.derivatives(x_, exact_g_, exact_j_)) {
+      for (int i = 0; i < N; ++i) {
+        if (hi_(i) > lo_(i)) this->set_partial(i, exact_g_(i), exact_j_.col(i));
+        else this->set_partial(i, 0.0, rows::Zero());  // a fixed variable has zero partials, as differenced
+      }
+      return true;
+    }
+  }
+  const int T = pool_.size();
+  fd_ok_.fill(false);
+  fd_evaluations_.fill(0);
+  auto job = [&](int t) {
+    for (int i = t; i < N; i += T) {
+      fd_g_[i] = 0.0;  // a fixed variable (lower = upper) has zero partials
+      fd_j_[i] = rows::Zero();
+      fd_ok_[i] = !(hi_(i) > lo_(i)) || partial(i, this->fd_step(i), fd_g_[i], fd_j_[i], fd_evaluations_[i]);
+      if (!fd_ok_[i]) return;
+    }
+  };
+  pool_.run(job);
+  bool ok = true;
+  for (int i = 0; i < N; ++i) {
+    this->nfev_ += fd_evaluations_[i];
+    if (!fd_ok_[i]) ok = false;
+    else if (ok) this->set_partial(i, fd_g_[i], fd_j_[i]);
+  }
+  return ok;
+}
+
+}  // namespace lvtraj::optimize

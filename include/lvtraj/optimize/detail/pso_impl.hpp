@@ -14,7 +14,7 @@ template <class Progress>
 typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, Progress&& progress) const {
   constexpr int n = num_variables;
   const options& o = opts_;
-  validate(o);
+  detail::validate_options(o);
 
   // ---- bounds ----
   const vector_x lo = problem.lower_bounds();
