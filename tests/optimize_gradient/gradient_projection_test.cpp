@@ -1,5 +1,8 @@
-// Tests of lvtraj::optimize::gradient_projection on Hock-Schittkowski problems and on purpose-built cases.
+// Tests of lvtraj::optimize::gradient_projection on Hock-Schittkowski problems and on purpose-built cases, with
+// fixed sizes and sized at run time.
 #include "test_support.hpp"
+
+#include "simplex_projection.hpp"
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -558,6 +561,102 @@ TEST(GradientProjectionBehaviour, NoHeapAllocationInSolve) {
   const auto r = solver.solve(vec<4>::Constant(0.8));
   Eigen::internal::set_is_malloc_allowed(true);
   EXPECT_TRUE(r.converged());
+  EXPECT_EQ(eigen_assert_failures, failures_before) << "Eigen allocated on the heap (or an Eigen assertion failed)";
+}
+
+// --- problems sized at run time (Eigen::Dynamic, optimize/concepts.hpp) -------------------------------------------
+
+// The run-time sized solver makes the fixed-size one's operations in the same order, so on HS40 every iterate, f,
+// the multipliers and the evaluation counts are the same doubles. That holds where Eigen's fixed-size and run-time
+// kernels add in the same order, as for these 4 variables and 3 constraints: Eigen sums a fixed-size reduction by
+// halves (3 terms: a0 + (a1 + a2)) and a run-time one from the left ((a0 + a1) + a2), so on HS27, 35, 77, 78 and 79
+// (3 or 5 variables) the two differ by rounding (measured: at most 4e-12 relative, same iteration and evaluation
+// counts).
+TEST(GradientProjectionRunTimeSizes, HS40IsBitIdenticalToFixedSizes) {
+  const Eigen::VectorXd x0 = vec<4>::Constant(0.8);
+  EXPECT_EQ(trajectory(hs40{}, x0), trajectory(run_time_sized<hs40>{}, x0));
+}
+
+TEST(GradientProjectionRunTimeSizes, SimplexProjectionWith200Variables) {
+  constexpr int n = 200;  // past the ~120 variables of Eigen's 128 KiB limit on a fixed-size object
+  const simplex_projection p(n);
+  const auto r = run("simplex 200", p, Eigen::VectorXd::Constant(n, 1.0 / n));
+  ASSERT_TRUE(r.converged()) << r.message();
+  const double tau = p.threshold();
+  // f is quadratic: central differences are exact but for rounding (eps |f| / h ~ 1e-14); the solve stops at
+  // ||P g||_inf <= 1e-8, which leaves x within ~1e-8 / 2 (the curvature is 2) of x*: 1e-7 is a 20x margin.
+  int at_bound = 0;
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(r.x(i), std::max(p.a(i) - tau, 0.0), 1e-7) << "x" << i;
+    if (p.a(i) <= tau) ++at_bound;
+  }
+  EXPECT_GT(at_bound, 50);  // the problem exercises the active set: about 60 variables sit on x_i = 0
+  EXPECT_EQ(r.active_bounds, at_bound);
+  // lambda = -2 tau from least squares over the ~140 free variables, each partial within ~1e-8: 1e-6.
+  EXPECT_NEAR(r.multipliers(0), -2.0 * tau, 1e-6);
+  EXPECT_LE(r.constraint_violation, 1e-10);  // the tests' constraint_tolerance
+}
+
+// Sizes given by hand, to test their checks: n variables (variable_count()), one equality of a fixed size.
+struct sized_by_hand {
+  static constexpr int num_variables = Eigen::Dynamic;
+  static constexpr int num_constraints = 1;
+  [[nodiscard]] int variable_count() const { return n; }
+  [[nodiscard]] const Eigen::VectorXd& lower_bounds() const { return lower; }
+  [[nodiscard]] const Eigen::VectorXd& upper_bounds() const { return upper; }
+  bool evaluate(const Eigen::VectorXd& x, double& f, vec<1>& c) const {
+    f = x.squaredNorm();
+    c(0) = x.sum() - 1;
+    return true;
+  }
+  int n = 2;
+  Eigen::VectorXd lower = Eigen::VectorXd::Zero(2), upper = Eigen::VectorXd::Ones(2);
+};
+
+TEST(GradientProjectionRunTimeSizes, BadSizesAreNamedErrors) {
+  using solver = gradient_projection<sized_by_hand>;
+  const auto expect_invalid = [](auto&& make_or_solve, const char* parameter) {
+    try {
+      make_or_solve();
+      ADD_FAILURE() << "no lvtraj::invalid_input for " << parameter;
+    } catch (const lvtraj::invalid_input& e) {
+      EXPECT_EQ(e.parameter(), parameter);
+    }
+  };
+  sized_by_hand p;
+  p.n = -3;
+  expect_invalid([&] { solver s(p); }, "variable_count()");
+  p.n = 3;  // the bounds keep 2 entries
+  expect_invalid([&] { (void)solver(p).solve(Eigen::VectorXd::Zero(3)); }, "lower_bounds().size()");
+  p.n = 2;
+  p.upper = Eigen::VectorXd::Ones(3);
+  expect_invalid([&] { (void)solver(p).solve(Eigen::VectorXd::Zero(2)); }, "upper_bounds().size()");
+  p.upper = Eigen::VectorXd::Ones(2);
+  expect_invalid([&] { (void)solver(p).solve(Eigen::VectorXd::Zero(5)); }, "x0.size()");
+  solver::options o;
+  o.x_scale = Eigen::VectorXd::Ones(3);
+  expect_invalid([&] { solver s(p, o); }, "gradient_projection::options::x_scale.size()");
+  o.x_scale = Eigen::VectorXd();  // empty: all ones
+  // With the sizes right it solves: min |x|^2 s.t. x1 + x2 = 1 is x = (1/2, 1/2), within x_tolerance.
+  const auto r = solver(p, o).solve(Eigen::VectorXd::Zero(2));
+  ASSERT_TRUE(r.converged()) << r.message();
+  EXPECT_NEAR(r.x(0), 0.5, x_tolerance);
+  EXPECT_NEAR(r.x(1), 0.5, x_tolerance);
+}
+
+TEST(GradientProjectionRunTimeSizes, NoHeapAllocationInSolveInto) {
+  // Every vector and matrix is sized when the solver is made; solve_into with a summary from make_summary() then
+  // allocates nothing through Eigen (tests/allocation counts every operator new).
+  constexpr int n = 50;
+  const simplex_projection p(n);
+  gradient_projection<simplex_projection> solver(p, test_options<simplex_projection>());
+  auto out = solver.make_summary();
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(n, 1.0 / n);
+  const int failures_before = eigen_assert_failures;
+  Eigen::internal::set_is_malloc_allowed(false);
+  solver.solve_into(x0, out);
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_TRUE(out.converged()) << out.message();
   EXPECT_EQ(eigen_assert_failures, failures_before) << "Eigen allocated on the heap (or an Eigen assertion failed)";
 }
 

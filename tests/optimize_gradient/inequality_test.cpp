@@ -317,4 +317,18 @@ TEST(GradientProjectionInequalities, NoHeapAllocationInSolve) {
   EXPECT_EQ(eigen_assert_failures, failures_before) << "Eigen allocated on the heap (or an Eigen assertion failed)";
 }
 
+// The run-time sized solver on HS71 (a held bound, an equality, an inequality in the working set), its feasibility
+// problem (sizes passed through) and HS43 (three inequalities, no equality): the same doubles as the fixed-size one
+// (see the HS40 case in gradient_projection_test.cpp for when that holds).
+TEST(GradientProjectionInequalities, RunTimeSizesAreBitIdenticalToFixedSizes) {
+  const Eigen::VectorXd x71 = vec<4>(1, 5, 5, 1);
+  const hs71 fixed;
+  const run_time_sized<hs71> sized_at_run_time;
+  EXPECT_EQ(trajectory(fixed, x71), trajectory(sized_at_run_time, x71));
+  EXPECT_EQ(trajectory(feasibility_problem<hs71>(fixed), x71),
+            trajectory(feasibility_problem<run_time_sized<hs71>>(sized_at_run_time), x71));
+  const Eigen::VectorXd x43 = vec<4>::Zero();
+  EXPECT_EQ(trajectory(hs43{}, x43), trajectory(run_time_sized<hs43>{}, x43));
+}
+
 }  // namespace

@@ -12,10 +12,13 @@ inline int eigen_assert_failures = 0;
 
 #include <lvtraj/optimize/gradient_projection.hpp>
 
+#include "run_time_sized.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 namespace lvtraj_test {
 
@@ -61,6 +64,27 @@ auto run(const char* name, const Problem& problem, const vec<Problem::num_variab
   EXPECT_EQ(eigen_assert_failures, failures_before) << name << ": an Eigen assertion failed";
   std::printf("[%-12s] %s\n", name, result.message().c_str());
   return result;
+}
+
+/// Every iterate (callback's k, f, violation), the final x, f, c, g, multipliers and the counts, in order.
+template <class Problem>
+std::vector<double> trajectory(const Problem& problem, const Eigen::VectorXd& x0) {
+  gradient_projection<Problem> solver(problem, test_options<Problem>());
+  std::vector<double> t;
+  const auto r =
+      solver.solve(x0, [&](int k, double f, double violation) { t.insert(t.end(), {1.0 * k, f, violation}); });
+  const auto append = [&](const auto& v) {
+    for (int i = 0; i < v.size(); ++i) t.push_back(v(i));
+  };
+  append(r.x);
+  append(r.c);
+  append(r.g);
+  append(r.multipliers);
+  append(r.inequality_multipliers);
+  t.insert(t.end(), {r.f, r.constraint_violation, r.projected_gradient_norm, 1.0 * r.iterations,
+                     1.0 * r.function_evaluations, 1.0 * r.active_bounds, 1.0 * r.active_inequalities,
+                     1.0 * static_cast<int>(r.status)});
+  return t;
 }
 
 }  // namespace lvtraj_test

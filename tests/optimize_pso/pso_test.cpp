@@ -5,6 +5,8 @@
 // worst case over those 100 runs is quoted), and the asserted tolerance leaves a margin above that worst case.
 #include <lvtraj/optimize/pso.hpp>
 
+#include "../optimize_gradient/run_time_sized.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -497,6 +499,58 @@ TEST(ParticleSwarm, ConstrainedCallbackNeverGetsWorseUnderDebRules) {
     v0 = v;
   });
   EXPECT_EQ(calls, s.iterations);
+}
+
+// ---- problems sized at run time (Eigen::Dynamic, optimize/concepts.hpp) ----
+
+// The swarm's arithmetic does not depend on how the sizes are known: on these 2-variable problems the run-time
+// sized solve gives the same doubles (best x, c, f, violation, counts, personal bests), for both update rules and
+// two threads. (Where Eigen sums a norm in another order for fixed and run-time sizes the last bits may differ:
+// see tests/optimize_gradient.)
+template <class F>
+void expect_same_with_run_time_sizes(const F& fixed, bool constriction) {
+  using dynamic = lvtraj_test::run_time_sized<F, false>;
+  using fixed_options = typename particle_swarm<F>::options;
+  using dynamic_options = typename particle_swarm<dynamic>::options;
+  auto of = constriction ? fixed_options::constriction() : fixed_options{};
+  auto od = constriction ? dynamic_options::constriction() : dynamic_options{};
+  of.threads = od.threads = 2;
+  const auto a = particle_swarm<F>(of).solve(fixed);
+  const auto b = particle_swarm<dynamic>(od).solve(dynamic{});
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.f, b.f);
+  EXPECT_EQ(a.violation, b.violation);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(Eigen::VectorXd(a.x), b.x);
+  EXPECT_EQ(Eigen::VectorXd(a.c), b.c);
+  ASSERT_EQ(a.personal_bests.size(), b.personal_bests.size());
+  for (std::size_t i = 0; i < a.personal_bests.size(); ++i)
+    EXPECT_EQ(Eigen::VectorXd(a.personal_bests[i]), b.personal_bests[i]) << i;
+}
+
+TEST(ParticleSwarmRunTimeSizes, BitIdenticalToFixedSizes) {
+  expect_same_with_run_time_sizes(rosenbrock<2>{}, false);
+  expect_same_with_run_time_sizes(circle_line{}, true);
+}
+
+TEST(ParticleSwarmRunTimeSizes, BadSizesAreNamedErrors) {
+  using dynamic = lvtraj_test::run_time_sized<circle_line, false>;
+  const auto expect_invalid = [](const dynamic& p, const particle_swarm<dynamic>::options& o, const char* parameter) {
+    try {
+      (void)particle_swarm<dynamic>(o).solve(p);
+      ADD_FAILURE() << "no lvtraj::invalid_input for " << parameter;
+    } catch (const lvtraj::invalid_input& e) {
+      EXPECT_EQ(e.parameter(), parameter);
+    }
+  };
+  dynamic p;
+  p.lower = Eigen::VectorXd::Zero(3);
+  expect_invalid(p, {}, "lower_bounds().size()");
+  p.lower = Eigen::VectorXd::Constant(2, -3.0);
+  particle_swarm<dynamic>::options o;
+  o.c_scale = Eigen::VectorXd::Ones(2);
+  expect_invalid(p, o, "particle_swarm::options::c_scale.size()");
 }
 
 }  // namespace

@@ -66,20 +66,24 @@ template <class Vector>
 void check_bounds(const Vector& lo, const Vector& hi, bool finite) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   for (int i = 0; i < static_cast<int>(lo.size()); ++i) {
-    const std::string lower = indexed_name("lower_bounds()", i), upper = indexed_name("upper_bounds()", i);
+    // the names are made only for an error: a check of valid bounds allocates nothing
+    const auto lower = [i] { return indexed_name("lower_bounds()", i); };
+    const auto upper = [i] { return indexed_name("upper_bounds()", i); };
     if (finite) {
-      if (!std::isfinite(lo[i])) throw invalid_input(lower, lo[i], "finite (a sampling optimiser draws from the box)");
-      if (!std::isfinite(hi[i])) throw invalid_input(upper, hi[i], "finite (a sampling optimiser draws from the box)");
+      constexpr const char* sampled = "finite (a sampling optimiser draws from the box)";
+      if (!std::isfinite(lo[i])) throw invalid_input(lower(), lo[i], sampled);
+      if (!std::isfinite(hi[i])) throw invalid_input(upper(), hi[i], sampled);
     }
-    if (std::isnan(lo[i]) || lo[i] == inf) throw invalid_input(lower, lo[i], "< +inf");
-    if (std::isnan(hi[i]) || hi[i] == -inf) throw invalid_input(upper, hi[i], "> -inf");
+    if (std::isnan(lo[i]) || lo[i] == inf) throw invalid_input(lower(), lo[i], "< +inf");
+    if (std::isnan(hi[i]) || hi[i] == -inf) throw invalid_input(upper(), hi[i], "> -inf");
     if (lo[i] > hi[i]) {
       std::ostringstream req;
       req.precision(17);
-      req << "<= " << upper << " = " << hi[i];
-      throw invalid_input(lower, lo[i], req.str());
+      req << "<= " << upper() << " = " << hi[i];
+      throw invalid_input(lower(), lo[i], req.str());
     }
-    if (finite && !std::isfinite(hi[i] - lo[i])) throw invalid_input(upper, hi[i], "such that upper - lower is finite");
+    if (finite && !std::isfinite(hi[i] - lo[i]))
+      throw invalid_input(upper(), hi[i], "such that upper - lower is finite");
   }
 }
 

@@ -2,7 +2,8 @@
 /// \file The feasibility problem of a constrained problem: the same variables, bounds, constraints and inequalities
 /// with a zero objective. Solved by gradient_projection it is Jacob's restoration alone (minimum-norm Gauss-Newton
 /// steps on c(x) = 0 and on the violated or active g(x) <= 0): Newton shooting on the constraints, used to put a
-/// stochastic (PSO) point onto the constraints before the objective is optimised.
+/// stochastic (PSO) point onto the constraints before the objective is optimised. Sizes given at run time pass
+/// through (variable_count() etc., concepts.hpp).
 #include "lvtraj/optimize/concepts.hpp"
 
 namespace lvtraj::optimize {
@@ -19,8 +20,17 @@ class feasibility_problem {
   explicit feasibility_problem(const P& p) : p_(p) {}
   feasibility_problem(const P&&) = delete;  // keeps a reference: no temporaries
 
-  [[nodiscard]] auto lower_bounds() const { return p_.lower_bounds(); }
-  [[nodiscard]] auto upper_bounds() const { return p_.upper_bounds(); }
+  [[nodiscard]] decltype(auto) lower_bounds() const { return p_.lower_bounds(); }
+  [[nodiscard]] decltype(auto) upper_bounds() const { return p_.upper_bounds(); }
+  [[nodiscard]] int variable_count() const requires(num_variables == Eigen::Dynamic) {
+    return optimize::variable_count(p_);
+  }
+  [[nodiscard]] int constraint_count() const requires(num_constraints == Eigen::Dynamic) {
+    return optimize::constraint_count(p_);
+  }
+  [[nodiscard]] int inequality_count() const requires(num_inequalities == Eigen::Dynamic) {
+    return optimize::inequality_count(p_);
+  }
   bool evaluate(const variables& x, double& f, constraints& c) const
     requires(num_inequalities == 0)
   {

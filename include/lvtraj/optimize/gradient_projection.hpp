@@ -48,9 +48,13 @@
 /// c_k(x) = b_k, and nu_i >= 0 is -d f* / d b_i for g_i(x) <= b_i; the summary reports both in the problem's units.
 ///
 /// No heap allocation in solve(): every vector and matrix is a fixed-size Eigen object owned by the solver.
-/// (Eigen limits a fixed-size object to 128 KiB, i.e. num_variables <= ~120.) The linear algebra lives in a base
-/// class templated on (num_variables, num_constraints, num_inequalities) only, so problems of equal size share its
-/// code. Without inequalities every operation is the one of the equality-only solver (same iterates).
+/// (Eigen limits a fixed-size object to 128 KiB, i.e. num_variables <= ~120.) A problem sized at run time
+/// (Eigen::Dynamic, concepts.hpp) has no such cap: its workspace is allocated when the solver is made, and
+/// solve_into() with a summary from make_summary() allocates nothing (solve() allocates only the summary it returns).
+/// The linear algebra lives in a base class templated on (num_variables, num_constraints, num_inequalities) only, so
+/// problems of equal size share its code. Without inequalities every operation is the one of the equality-only
+/// solver (same iterates); sized at run time, every operation is the fixed-size one in the same order (same iterates
+/// where Eigen's fixed-size and run-time kernels sum alike, tests/optimize_gradient).
 ///
 /// Layout (declaration here, definitions apart, as Pinocchio's .hpp/.hxx and LBFGSpp's Param / BFGSMat /
 /// LineSearch headers):
@@ -80,7 +84,8 @@
 #include <lvtraj/optimize/detail/thread_pool.hpp>
 
 #include <algorithm>
-#include <array>
+#include <cstddef>
+#include <vector>
 
 namespace lvtraj::optimize {
 
@@ -100,7 +105,7 @@ class gradient_projection
   static constexpr int N = P::num_variables;
   static constexpr int M = P::num_constraints;
   static constexpr int K = num_inequalities_v<P>;
-  static constexpr int R = M + K;
+  static constexpr int R = stacked_rows(M, K);
   using core = detail::gradient_projection_core<N, M, K>;
   using typename core::rows;
 
@@ -119,8 +124,29 @@ class gradient_projection
 
   /// \throws lvtraj::invalid_input for meaningless options (non-positive tolerance or scale, ...).
   explicit gradient_projection(const P& problem) : gradient_projection(problem, options{}) {}
+  /// The sizes of a run-time sized problem are read here, and every vector and matrix of the solve is allocated.
   gradient_projection(const P& problem, const options& opts)
-      : core(opts), problem_(problem), pool_(std::min(opts.threads, N)) {}
+      : core(opts, optimize::variable_count(problem), optimize::constraint_count(problem),
+             optimize::inequality_count(problem)),
+        problem_(problem),
+        pool_(std::min(opts.threads, this->n_)),
+        ws_(static_cast<std::size_t>(pool_.size())) {
+    const int n = this->n_;
+    for (workspace& w : ws_) {
+      w.x.resize(n);
+      w.ce.resize(this->m_);
+      w.gi.resize(this->k_);
+      w.c1.resize(this->r_);
+      w.c2.resize(this->r_);
+      w.ji.resize(this->r_);
+    }
+    fd_g_.resize(n);
+    fd_j_.resize(this->r_, n);
+    fd_evaluations_.resize(n);
+    fd_ok_.resize(n);
+    exact_g_.setZero(n);
+    exact_j_.setZero(this->r_, n);
+  }
   gradient_projection(const P&&) = delete;  // the solver keeps a reference: no temporaries
   gradient_projection(const P&&, const options&) = delete;
 
@@ -129,6 +155,11 @@ class gradient_projection
   /// \throws lvtraj::invalid_input if x0 is not finite, or a bound is NaN or lower > upper.
   template <class Callback = no_progress>
   summary solve(const variables& x0, Callback&& callback = Callback{});
+
+  /// solve(), writing into `out` (returned): with `out` from make_summary(), a solve free of heap allocation also
+  /// for a problem sized at run time (solve() itself allocates the summary it returns).
+  template <class Callback = no_progress>
+  summary& solve_into(const variables& x0, summary& out, Callback&& callback = Callback{});
 
  private:
   using core::c_;
@@ -149,31 +180,40 @@ class gradient_projection
     return out;
   }
 
+  /// Scratch of one thread of the finite differences (thread 0's also serves the line search's evaluations).
+  struct workspace {
+    variables x;      // the probed point
+    constraints ce;   // the problem's c and g, before stacking
+    inequalities gi;
+    rows c1, c2, ji;  // [c; g] at the probes, and the differenced column
+  };
+
   /// evaluate_point, counted.
   bool evaluate(const variables& x, double& f, rows& c) {
     ++this->nfev_;
-    return evaluate_point(x, f, c);
+    return evaluate_point(x, f, c, ws_.front());
   }
 
   /// The problem's evaluate() into the stacked rows [c; g], with NaN treated as failure. Safe on any thread.
-  bool evaluate_point(const variables& x, double& f, rows& c) const;
+  bool evaluate_point(const variables& x, double& f, rows& c, workspace& ws) const;
   /// f, [c; g] at x_ with component i replaced by v; counts the evaluation in `evaluations`.
-  bool probe(int i, double v, double& f, rows& c, int& evaluations) const;
+  bool probe(int i, double v, double& f, rows& c, int& evaluations, workspace& ws) const;
   /// d f / d x_i and d [c; g] / d x_i (unscaled) with step h, from points inside the box; adds the evaluations
   /// it made to `evaluations`. Reads the solver's state only, so partials of different i run concurrently.
-  bool partial(int i, double h, double& gi, rows& ji, int& evaluations) const;
+  bool partial(int i, double h, double& gi, rows& ji, int& evaluations, workspace& ws) const;
   /// Scaled gradient and [J; G] at x_ (N&W §8.1), from the problem's derivatives() where it provides them, else by
   /// finite differences; false if some variable could not be differenced at all.
   bool differentiate();
 
   const P& problem_;
   detail::static_thread_pool pool_;  // runs the finite differences (size 1: inline, no thread)
-  std::array<double, N> fd_g_{};     // each variable's partial of f, of [c; g], its evaluations and success
-  std::array<rows, N> fd_j_{};
-  std::array<int, N> fd_evaluations_{};
-  std::array<bool, N> fd_ok_{};
-  variables exact_g_ = variables::Zero();  // the problem's own derivatives (provides_derivatives)
-  typename core::row_jacobian exact_j_ = core::row_jacobian::Zero();
+  std::vector<workspace> ws_;  // one per thread of the pool
+  variables fd_g_;                   // each variable's partial of f, of [c; g], its evaluations and success
+  typename core::row_jacobian fd_j_;
+  Eigen::Array<int, N, 1> fd_evaluations_;
+  Eigen::Array<bool, N, 1> fd_ok_;
+  variables exact_g_;  // the problem's own derivatives (provides_derivatives)
+  typename core::row_jacobian exact_j_;
 };
 
 }  // namespace lvtraj::optimize

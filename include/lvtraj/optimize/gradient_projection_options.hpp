@@ -31,9 +31,11 @@ struct gradient_projection_options {
   /// h_i = fd_relative_step * max(|x_i|, x_scale_i); 0 selects 1e-4 (central) or 1e-5 (forward), near the
   /// optimum steps (3 noise)^(1/3) and sqrt(noise) for a relative noise ~1e-10 (adaptive ODE at rtol 1e-10).
   double fd_relative_step = 0.0;
-  variables x_scale = variables::Ones();      ///< typical magnitude of each variable (> 0)
-  constraints c_scale = constraints::Ones();  ///< typical magnitude of each constraint (> 0)
-  inequalities g_scale = inequalities::Ones();  ///< typical magnitude of each inequality (> 0)
+  /// Typical magnitude of each variable, constraint and inequality (> 0). Fixed sizes: ones by default; run-time
+  /// sizes: empty by default, meaning ones, else as many entries as the problem has (invalid_input otherwise).
+  variables x_scale = detail::constant_or_empty<variables>(1.0);
+  constraints c_scale = detail::constant_or_empty<constraints>(1.0);
+  inequalities g_scale = detail::constant_or_empty<inequalities>(1.0);
   double f_scale = 1.0;                       ///< typical magnitude of the objective (> 0)
   double max_step = 10.0;                     ///< step limit: ||d||_2 in scaled variables is capped to this
   bool quasi_newton = true;                   ///< false: B = I throughout (Jacob's plain projected gradient)

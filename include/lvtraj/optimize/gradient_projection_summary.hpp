@@ -12,7 +12,7 @@
 namespace lvtraj::optimize {
 
 /// Outcome of gradient_projection::solve() for N variables, M equality constraints and K inequalities. x, f, c, g
-/// and multipliers are in the problem's units.
+/// and multipliers are in the problem's units (for run-time sizes, sized by the solver).
 template <int N, int M, int K>
 struct gradient_projection_summary {
   using variables = vector<N>;
@@ -20,12 +20,14 @@ struct gradient_projection_summary {
   using inequalities = vector<K>;
 
   optimize::status status = optimize::status::evaluation_failed;
-  variables x = variables::Zero();                ///< last accepted point
+  variables x = detail::constant_or_empty<variables>(0.0);                ///< last accepted point
   double f = std::numeric_limits<double>::quiet_NaN();
-  constraints c = constraints::Zero();
-  inequalities g = inequalities::Zero();          ///< inequality values at x (feasible: <= 0)
-  constraints multipliers = constraints::Zero();  ///< lambda of grad f = J' lambda - G' nu (least squares) at x
-  inequalities inequality_multipliers = inequalities::Zero();  ///< nu >= 0, zero for the inactive inequalities
+  constraints c = detail::constant_or_empty<constraints>(0.0);
+  inequalities g = detail::constant_or_empty<inequalities>(0.0);          ///< inequality values at x (feasible: <= 0)
+  /// lambda of grad f = J' lambda - G' nu (least squares) at x
+  constraints multipliers = detail::constant_or_empty<constraints>(0.0);
+  /// nu >= 0, zero for the inactive inequalities
+  inequalities inequality_multipliers = detail::constant_or_empty<inequalities>(0.0);
   int iterations = 0;                             ///< steps taken
   int function_evaluations = 0;                   ///< calls to evaluate(), finite differences included
   int derivative_evaluations = 0;                 ///< calls to the problem's derivatives() (provides_derivatives)
@@ -45,7 +47,7 @@ struct gradient_projection_summary {
     os << "gradient_projection: " << to_string(status) << " after " << iterations << " iterations, "
        << function_evaluations << " evaluations; f = " << f << ", ||c|| = " << constraint_violation
        << ", ||Pg|| = " << projected_gradient_norm << ", active bounds = " << active_bounds;
-    if constexpr (K > 0) os << ", active inequalities = " << active_inequalities;
+    if (g.size() > 0) os << ", active inequalities = " << active_inequalities;
     return os.str();
   }
 };

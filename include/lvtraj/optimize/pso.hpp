@@ -88,6 +88,8 @@
 /// ## Memory
 /// Every particle's x, v, personal best (fixed-size Eigen vectors) and the topology live in std::vectors sized once
 /// at the start of `solve`; an iteration allocates nothing (summary::personal_bests is filled once, at the end).
+/// A problem sized at run time (Eigen::Dynamic, concepts.hpp; c_scale empty means ones) gets its particles' vectors
+/// sized there too, so its iterations allocate nothing either.
 ///
 /// ## Layout
 ///   - optimize/pso_options.hpp : options, the rule / topology / constraint-handling enumerations, their validation;
@@ -159,8 +161,9 @@ class particle_swarm {
   };
 
   struct particle {
-    vector_x x, v, p;  // position, velocity, personal best position
-    vector_c c;        // constraints at x
+    vector_x x, v, p;     // position, velocity, personal best position
+    vector_x g, dir, xp;  // SPSO-2011's centre G, direction and new position: scratch of a move
+    vector_c c;           // constraints at x
     rank now, best;    // rank of x and of p
     detail::xoshiro256ss rng;
   };
@@ -187,7 +190,7 @@ class particle_swarm {
   }
 
   /// Evaluate x into (r, c); a false return or a non-finite output is a failure. Returns success.
-  bool evaluate(const P& problem, const vector_x& x, rank& r, vector_c& c) const {
+  bool evaluate(const P& problem, const vector_x& x, rank& r, vector_c& c, const vector_c& c_scale) const {
     double f = std::numeric_limits<double>::quiet_NaN();
     c.setConstant(std::numeric_limits<double>::quiet_NaN());
     const bool ok = problem.evaluate(x, f, c) && std::isfinite(f) && c.allFinite();
@@ -196,7 +199,7 @@ class particle_swarm {
       return false;
     }
     double viol = 0.0;
-    for (int i = 0; i < num_constraints; ++i) viol = std::max(viol, std::abs(c[i]) / opts_.c_scale[i]);
+    for (int i = 0; i < static_cast<int>(c.size()); ++i) viol = std::max(viol, std::abs(c[i]) / c_scale[i]);
     r.f = f;
     r.viol = viol;
     r.phi = f + opts_.penalty_weight * viol;

@@ -66,7 +66,8 @@ struct particle_swarm_options {
 
   constraint_handling constraints = constraint_handling::feasibility_rules;
   double constraint_tolerance = 1e-6;          ///< feasible iff max_i |c_i| / c_scale_i <= this; >= 0.
-  vector_c c_scale = vector_c::Ones();         ///< residual normalisation, each > 0.
+  /// Residual normalisation, each > 0; run-time sizes: empty (the default) means ones.
+  vector_c c_scale = detail::constant_or_empty<vector_c>(1.0);
   double epsilon_fraction = 0.2;               ///< T_c / max_iterations, in [0, 1] (Takahama & Sakai 2006).
   /// T_c is at most this, >= 0: Takahama & Sakai 2006 use T_c = 1000 whatever the budget. Without a cap, a huge
   /// max_iterations (1e9) made a schedule of 2e8 iterations that eps crawled through, stagnation uncounted.

@@ -18,9 +18,9 @@ struct particle_swarm_summary {
   using vector_c = vector<M>;
 
   optimize::status status = optimize::status::evaluation_failed;
-  vector_x x = vector_x::Constant(std::numeric_limits<double>::quiet_NaN());  ///< best point
+  vector_x x = detail::constant_or_empty<vector_x>(std::numeric_limits<double>::quiet_NaN());  ///< best point
   double f = std::numeric_limits<double>::infinity();                         ///< f(x)
-  vector_c c = vector_c::Constant(std::numeric_limits<double>::quiet_NaN());  ///< c(x)
+  vector_c c = detail::constant_or_empty<vector_c>(std::numeric_limits<double>::quiet_NaN());  ///< c(x)
   double violation = std::numeric_limits<double>::infinity();  ///< max_i |c_i(x)| / c_scale_i
   bool feasible = false;                                       ///< violation <= constraint_tolerance
   int iterations = 0;                                          ///< swarm updates performed

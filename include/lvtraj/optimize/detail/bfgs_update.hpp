@@ -12,7 +12,7 @@ template <class Matrix, class Vector>
 void damped_bfgs_update(Matrix& B, bool& fresh, const Vector& s, const Vector& y, Vector& Bs, Vector& r) {
   const double sy = s.dot(y);
   if (fresh) {
-    if (sy > 0.0) B = (y.squaredNorm() / sy) * Matrix::Identity();
+    if (sy > 0.0) B = (y.squaredNorm() / sy) * Matrix::Identity(B.rows(), B.cols());
     fresh = false;
   }
   Bs.noalias() = B * s;
@@ -38,11 +38,11 @@ void gradient_projection_core<N, M, K>::remember_step_origin() {
 template <int N, int M, int K>
 void gradient_projection_core<N, M, K>::bfgs_update() {
   y_ = g_ - g_prev_;  // y = grad L(x+, lambda) - grad L(x, lambda), L = f - lambda'[c; g]   (N&W eq. 18.13)
-  if constexpr (R > 0) {
+  if constexpr (R != 0) {
     J_prev_ = J_ - J_prev_;
     y_.noalias() -= J_prev_.transpose() * lambda_prev_;
   }
-  damped_bfgs_update(B_, b_fresh_, s_, y_, Bs_, r_);
+  damped_bfgs_update(B_, b_fresh_, s_, y_, Bs_, damped_y_);
 }
 
 }  // namespace lvtraj::optimize::detail

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace lvtraj::optimize {
 
@@ -15,10 +16,17 @@ namespace lvtraj::optimize {
 template <constrained_problem P>
 template <class Callback>
 typename gradient_projection<P>::summary gradient_projection<P>::solve(const variables& x0, Callback&& callback) {
-  lo_ = problem_.lower_bounds();
-  hi_ = problem_.upper_bounds();
+  summary out = this->make_summary();
+  solve_into(x0, out, std::forward<Callback>(callback));
+  return out;
+}
+
+template <constrained_problem P>
+template <class Callback>
+typename gradient_projection<P>::summary& gradient_projection<P>::solve_into(const variables& x0, summary& out,
+                                                                              Callback&& callback) {
+  this->set_bounds(problem_.lower_bounds(), problem_.upper_bounds());
   this->start(x0);
-  summary out;
   const auto counted = [this](const variables& x, double& f, rows& c) { return evaluate(x, f, c); };
   if (!evaluate(x_, f_, c_)) {
     this->fill(out, status::evaluation_failed, 0, std::numeric_limits<double>::quiet_NaN());
@@ -52,7 +60,7 @@ typename gradient_projection<P>::summary gradient_projection<P>::solve(const var
     if (give_up) return finish(out, give_up_status(violation), k, violation);
     if (k >= opts_.max_iterations) return finish(out, status::iteration_limit, k, violation);
     // Stationary point of the squared violation that is not feasible (locally infeasible problem).
-    if (R > 0 && violation > opts_.constraint_tolerance &&
+    if (this->r_ > 0 && violation > opts_.constraint_tolerance &&
         this->infeasibility_gradient_ <= opts_.infeasibility_tolerance * violation)
       return finish(out, status::infeasible, k, violation);
     // The violation must halve every restoration_trigger iterations while it is above the tolerance, otherwise
@@ -81,7 +89,7 @@ typename gradient_projection<P>::summary gradient_projection<P>::solve(const var
       }
       have_step = accepted;
     }
-    if (!accepted && R > 0 && violation > opts_.constraint_tolerance) {
+    if (!accepted && this->r_ > 0 && violation > opts_.constraint_tolerance) {
       this->compute_step(true);  // minimum-norm (Gauss-Newton) restoration step on the violation (Jacob 1972)
       accepted = this->line_search(0.0, 1.0, counted);
       have_step = false;
@@ -95,37 +103,46 @@ typename gradient_projection<P>::summary gradient_projection<P>::solve(const var
 }
 
 template <constrained_problem P>
-bool gradient_projection<P>::evaluate_point(const variables& x, double& f, rows& c) const {
-  if constexpr (K == 0) {
+bool gradient_projection<P>::evaluate_point(const variables& x, double& f, rows& c, workspace& ws) const {
+  const int m = this->m_, k = this->k_;
+  // A run-time sized problem writes into the vectors it is given and must not resize them.
+  [[maybe_unused]] const auto unresized = [](const char* name, Eigen::Index size, int count, const char* what) {
+    if (size != count) throw invalid_input(name, static_cast<double>(size), what);
+  };
+  if constexpr (!has_inequalities_v<P>) {
     if (!problem_.evaluate(x, f, c)) return false;
+    if constexpr (R == Eigen::Dynamic) unresized("evaluate(): c.size()", c.size(), m, "constraint_count()");
   } else {
-    constraints ce;
-    inequalities gi;
-    if (!problem_.evaluate(x, f, ce, gi)) return false;
-    if constexpr (M > 0) c.template head<M>() = ce;
-    c.template tail<K>() = gi;
+    if (!problem_.evaluate(x, f, ws.ce, ws.gi)) return false;
+    if constexpr (R == Eigen::Dynamic) {
+      unresized("evaluate(): c.size()", ws.ce.size(), m, "constraint_count()");
+      unresized("evaluate(): g.size()", ws.gi.size(), k, "inequality_count()");
+    }
+    if (m > 0) detail::head_of<M>(c, m) = ws.ce;
+    detail::tail_of<K>(c, k) = ws.gi;
   }
-  if constexpr (R > 0) {
+  if constexpr (R != 0) {
     if (!c.allFinite()) return false;
   }
   return std::isfinite(f);
 }
 
 template <constrained_problem P>
-bool gradient_projection<P>::probe(int i, double v, double& f, rows& c, int& evaluations) const {
-  variables x = x_;
-  x(i) = v;
+bool gradient_projection<P>::probe(int i, double v, double& f, rows& c, int& evaluations, workspace& ws) const {
+  ws.x = x_;
+  ws.x(i) = v;
   ++evaluations;
-  return evaluate_point(x, f, c);
+  return evaluate_point(ws.x, f, c, ws);
 }
 
 template <constrained_problem P>
-bool gradient_projection<P>::partial(int i, double h, double& gi, rows& ji, int& evaluations) const {
+bool gradient_projection<P>::partial(int i, double h, double& gi, rows& ji, int& evaluations, workspace& ws) const {
   const double xi = x_(i);
   const bool up = xi + h <= hi_(i);
   const bool down = xi - h >= lo_(i);
   double f1 = 0.0, f2 = 0.0;
-  rows c1, c2;
+  rows& c1 = ws.c1;
+  rows& c2 = ws.c2;
   const auto one_sided = [&](double xp, double fp, const rows& cp) {
     const double step = xp - xi;  // the representable difference
     gi = (fp - f_) / step;        // forward / backward difference (N&W eq. 8.1)
@@ -135,8 +152,8 @@ bool gradient_projection<P>::partial(int i, double h, double& gi, rows& ji, int&
   if (opts_.differences == difference_scheme::central) {
     if (up && down) {
       const double xp = xi + h, xm = xi - h;
-      const bool okp = probe(i, xp, f1, c1, evaluations);
-      const bool okm = probe(i, xm, f2, c2, evaluations);
+      const bool okp = probe(i, xp, f1, c1, evaluations, ws);
+      const bool okm = probe(i, xm, f2, c2, evaluations, ws);
       if (okp && okm) {
         gi = (f1 - f2) / (xp - xm);  // central difference (N&W eq. 8.7)
         ji = (c1 - c2) / (xp - xm);
@@ -149,8 +166,8 @@ bool gradient_projection<P>::partial(int i, double h, double& gi, rows& ji, int&
     // Within h of a bound (the box is >= 4h wide): one-sided three-point formula, also O(h^2).
     const double sgn = up ? 1.0 : -1.0;
     const double x1 = xi + sgn * h, x2 = xi + 2.0 * sgn * h;
-    const bool ok1 = probe(i, x1, f1, c1, evaluations);
-    if (ok1 && probe(i, x2, f2, c2, evaluations)) {
+    const bool ok1 = probe(i, x1, f1, c1, evaluations, ws);
+    if (ok1 && probe(i, x2, f2, c2, evaluations, ws)) {
       const double step = x1 - xi;
       gi = (-3.0 * f_ + 4.0 * f1 - f2) / (2.0 * step);  // f'(x) = (-3 f0 + 4 f1 - f2) / 2h + O(h^2)
       ji = (-3.0 * c_ + 4.0 * c1 - c2) / (2.0 * step);
@@ -160,8 +177,8 @@ bool gradient_projection<P>::partial(int i, double h, double& gi, rows& ji, int&
     return false;
   }
   // Forward differences; backward at the upper bound or where the forward point fails.
-  if (up && probe(i, xi + h, f1, c1, evaluations)) return one_sided(xi + h, f1, c1);
-  if (down && probe(i, xi - h, f1, c1, evaluations)) return one_sided(xi - h, f1, c1);
+  if (up && probe(i, xi + h, f1, c1, evaluations, ws)) return one_sided(xi + h, f1, c1);
+  if (down && probe(i, xi - h, f1, c1, evaluations, ws)) return one_sided(xi - h, f1, c1);
   return false;
 }
 
@@ -172,30 +189,33 @@ bool gradient_projection<P>::differentiate() {
   if constexpr (provides_derivatives<P>) {
     ++this->ndev_;
     if (problem_.derivatives(x_, exact_g_, exact_j_)) {
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < this->n_; ++i) {
         if (hi_(i) > lo_(i)) this->set_partial(i, exact_g_(i), exact_j_.col(i));
-        else this->set_partial(i, 0.0, rows::Zero());  // a fixed variable has zero partials, as differenced
+        else this->set_partial(i, 0.0, rows::Zero(this->r_));  // a fixed variable has zero partials, as differenced
       }
       return true;
     }
   }
   const int T = pool_.size();
-  fd_ok_.fill(false);
-  fd_evaluations_.fill(0);
+  fd_ok_.setConstant(false);
+  fd_evaluations_.setZero();
   auto job = [&](int t) {
-    for (int i = t; i < N; i += T) {
+    workspace& ws = ws_[static_cast<std::size_t>(t)];
+    for (int i = t; i < this->n_; i += T) {
       fd_g_[i] = 0.0;  // a fixed variable (lower = upper) has zero partials
-      fd_j_[i] = rows::Zero();
-      fd_ok_[i] = !(hi_(i) > lo_(i)) || partial(i, this->fd_step(i), fd_g_[i], fd_j_[i], fd_evaluations_[i]);
+      fd_j_.col(i).setZero();
+      const bool fixed = !(hi_(i) > lo_(i));
+      fd_ok_[i] = fixed || partial(i, this->fd_step(i), fd_g_[i], ws.ji, fd_evaluations_[i], ws);
       if (!fd_ok_[i]) return;
+      if (!fixed) fd_j_.col(i) = ws.ji;
     }
   };
   pool_.run(job);
   bool ok = true;
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < this->n_; ++i) {
     this->nfev_ += fd_evaluations_[i];
     if (!fd_ok_[i]) ok = false;
-    else if (ok) this->set_partial(i, fd_g_[i], fd_j_[i]);
+    else if (ok) this->set_partial(i, fd_g_[i], fd_j_.col(i));
   }
   return ok;
 }

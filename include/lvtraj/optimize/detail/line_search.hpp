@@ -37,7 +37,7 @@ double gradient_projection_core<N, M, K>::prepare_trial(double alpha, double wf,
   if (strial_.template lpNorm<Eigen::Infinity>() <= opts_.step_tolerance)
     return std::numeric_limits<double>::quiet_NaN();
   double pred = -wf * g_.dot(strial_);
-  if constexpr (R > 0) {
+  if constexpr (R != 0) {
     cs_ = c_.cwiseQuotient(scale_);
     cs_.noalias() += J_ * strial_;
     pred += mu * (violation_1(c_) - l1_violation(cs_));
@@ -49,7 +49,7 @@ double gradient_projection_core<N, M, K>::prepare_trial(double alpha, double wf,
 /// dsoc = -L^-T Jt^+ c(x + d) (N&W eq. 15.36), from the constraint values ctrial_ at x + d.
 template <int N, int M, int K>
 void gradient_projection_core<N, M, K>::prepare_second_order_correction() {
-  if constexpr (R > 0) {
+  if constexpr (R != 0) {
     cs_ = ctrial_.cwiseQuotient(scale_);
     u_soc_.noalias() = Jp_ * cs_;
     u_soc_ = -u_soc_;
@@ -76,7 +76,7 @@ bool gradient_projection_core<N, M, K>::line_search(double wf, double mu, Evalua
   const double phi0 = merit(f_, c_, wf, mu);
   // Noise floor: relative to f, and absolute (per constraint, in units of c_scale) for c.
   const double allowance =
-      2.0 * opts_.function_noise * (wf * std::abs(f_) / opts_.f_scale + mu * (R + violation_1(c_)));
+      2.0 * opts_.function_noise * (wf * std::abs(f_) / opts_.f_scale + mu * (r_ + violation_1(c_)));
   double alpha = 1.0;
   for (int t = 0; t < opts_.max_line_search_steps; ++t) {
     const double pred = prepare_trial(alpha, wf, mu);
@@ -92,7 +92,7 @@ bool gradient_projection_core<N, M, K>::line_search(double wf, double mu, Evalua
       accept(xtrial_, ftrial_, ctrial_, strial_);
       return true;
     }
-    if (R > 0 && t == 0 && ok && opts_.second_order_correction) {
+    if (r_ > 0 && t == 0 && ok && opts_.second_order_correction) {
       prepare_second_order_correction();
       if (evaluate(xsoc_, fsoc_, csoc_) && merit(fsoc_, csoc_, wf, mu) <= target) {
         accept(xsoc_, fsoc_, csoc_, ssoc_);

@@ -12,16 +12,28 @@ template <constrained_problem P>
 template <class Progress>
   requires std::invocable<Progress&, int, double, double>
 typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, Progress&& progress) const {
-  constexpr int n = num_variables;
   const options& o = opts_;
   detail::validate_options(o);
 
-  // ---- bounds ----
+  // ---- sizes (run-time ones read here, concepts.hpp) and bounds ----
+  const int n = optimize::variable_count(problem);
+  const int m = optimize::constraint_count(problem);
+  if (!(n >= 1)) throw invalid_input("variable_count()", n, ">= 1");
+  if (!(m >= 0)) throw invalid_input("constraint_count()", m, ">= 0");
   const vector_x lo = problem.lower_bounds();
   const vector_x hi = problem.upper_bounds();
+  if (lo.size() != n) throw invalid_input("lower_bounds().size()", static_cast<double>(lo.size()), "variable_count()");
+  if (hi.size() != n) throw invalid_input("upper_bounds().size()", static_cast<double>(hi.size()), "variable_count()");
   detail::check_bounds(lo, hi, true);
+  vector_c c_scale = o.c_scale;
+  if constexpr (num_constraints == Eigen::Dynamic) {
+    if (c_scale.size() == 0) c_scale.setOnes(m);
+    else if (c_scale.size() != m)
+      throw invalid_input("particle_swarm::options::c_scale.size()", static_cast<double>(c_scale.size()),
+                          "constraint_count() (or 0: ones)");
+  }
   const vector_x range = hi - lo;
-  const vector_x vmax = std::isinf(o.velocity_clamp) ? vector_x::Constant(std::numeric_limits<double>::infinity())
+  const vector_x vmax = std::isinf(o.velocity_clamp) ? vector_x::Constant(n, std::numeric_limits<double>::infinity())
                                                       : vector_x(o.velocity_clamp * range);
 
   // ---- storage, allocated once ----
@@ -34,7 +46,10 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
   std::vector<double> scratch(uS);
   std::vector<char> ok(uS);
   for (int i = 0; i < S; ++i) {
-    swarm[static_cast<std::size_t>(i)].rng = detail::xoshiro256ss(o.seed, static_cast<std::uint64_t>(i));
+    particle& q = swarm[static_cast<std::size_t>(i)];
+    q.rng = detail::xoshiro256ss(o.seed, static_cast<std::uint64_t>(i));
+    for (auto* v : {&q.x, &q.v, &q.p, &q.g, &q.dir, &q.xp}) v->resize(n);  // no-ops for fixed sizes
+    q.c.resize(m);
   }
   detail::xoshiro256ss topo_rng(o.seed, static_cast<std::uint64_t>(-1));  // stream distinct from every particle's
 
@@ -59,7 +74,7 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
       for (int d = 0; d < n; ++d) {
         q.v[d] = std::clamp(q.rng.uniform(lo[d] - q.x[d], hi[d] - q.x[d]), -vmax[d], vmax[d]);
       }
-      ok[static_cast<std::size_t>(i)] = evaluate(problem, q.x, q.now, q.c);
+      ok[static_cast<std::size_t>(i)] = evaluate(problem, q.x, q.now, q.c, c_scale);
     });
   };
 
@@ -72,7 +87,7 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
       if (o.rule == update_rule::spso2011) {
         // Clerc 2012, SPSO-2011: p' = x + c1 U(0,1) (p - x), l' = x + c2 U(0,1) (l - x) (one U per coordinate),
         // G = (x + p' + l') / 3, or G = (x + p') / 2 when the particle is its own best informant.
-        vector_x g;
+        vector_x& g = q.g;
         if (li == i) {
           for (int d = 0; d < n; ++d) g[d] = q.x[d] + o.c1 * q.rng.uniform() * (p[d] - q.x[d]) / 2.0;
         } else {
@@ -83,7 +98,7 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
         }
         // Clerc 2012: x' ~ uniform in the hypersphere H(G, |G - x|); v <- w v + x' - x.
         const double radius = (g - q.x).norm();
-        vector_x dir;
+        vector_x& dir = q.dir;
         for (int d = 0; d < n; d += 2) {
           const auto [a, b] = q.rng.normal_pair();
           dir[d] = a;
@@ -91,8 +106,9 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
         }
         const double dn = dir.norm();
         const double r = radius * std::pow(q.rng.uniform(), 1.0 / n);  // uniform in volume
-        const vector_x xp = dn > 0.0 ? vector_x(g + (r / dn) * dir) : g;
-        q.v = o.w * q.v + (xp - q.x);
+        if (dn > 0.0) q.xp = g + (r / dn) * dir;
+        else q.xp = g;
+        q.v = o.w * q.v + (q.xp - q.x);
       } else {
         // Clerc & Kennedy 2002: v <- chi (v + phi1 r1 (p - x) + phi2 r2 (l - x)), r ~ U(0,1) per coordinate,
         // written as w v + c1 r1 (p - x) + c2 r2 (l - x) with w = chi, c = chi phi / 2.
@@ -114,12 +130,14 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
           q.v[d] *= -0.5;
         }
       }
-      ok[static_cast<std::size_t>(i)] = evaluate(problem, q.x, q.now, q.c);
+      ok[static_cast<std::size_t>(i)] = evaluate(problem, q.x, q.now, q.c, c_scale);
     });
   };
 
   // ---- serial helpers (calling thread, particle index order) ----
   summary out;
+  out.x.setConstant(n, std::numeric_limits<double>::quiet_NaN());
+  out.c.setConstant(m, std::numeric_limits<double>::quiet_NaN());
   rank best;  // rank of out.x (reported best; Deb at constraint_tolerance, or phi)
   long long successes = 0;
   const double tol = o.constraint_tolerance;
@@ -193,7 +211,7 @@ typename particle_swarm<P>::summary particle_swarm<P>::solve(const P& problem, P
   }
 
   // Takahama & Sakai 2006: eps_0 = viol of the theta-th best initial point, theta = 0.2 S (successful points only).
-  const bool use_eps = num_constraints > 0 && o.constraints == constraint_handling::feasibility_rules &&
+  const bool use_eps = m > 0 && o.constraints == constraint_handling::feasibility_rules &&
                        o.epsilon_fraction > 0.0;
   const int t_c = use_eps ? std::min(o.epsilon_max_iterations,
                                      static_cast<int>(std::ceil(o.epsilon_fraction * o.max_iterations)))

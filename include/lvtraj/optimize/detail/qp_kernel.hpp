@@ -23,30 +23,30 @@ namespace lvtraj::optimize::detail {
 /// and a dropped inequality not added again in the iteration, so the passes end (at most 2N + 2K + 1).
 template <int N, int M, int K>
 void gradient_projection_core<N, M, K>::compute_step(bool restoration) {
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < n_; ++i) {
     held_[i] = !(hi_(i) > lo_(i));
     released_[i] = false;
   }
-  for (int j = 0; j < K; ++j) {
+  for (int j = 0; j < k_; ++j) {
     working_[j] = std::abs(scaled_inequality(j)) <= opts_.constraint_tolerance;  // active
     dropped_[j] = false;
   }
-  for (int pass = 0; pass <= N + (K > 0 ? N + 2 * K : 0); ++pass) {
+  for (int pass = 0; pass <= n_ + (k_ > 0 ? n_ + 2 * k_ : 0); ++pass) {
     if (restoration || !opts_.quasi_newton) BF_.setIdentity();
     else BF_ = B_;
     if (restoration) gF_.setZero();
     else gF_ = g_;
-    if constexpr (R > 0) JF_ = J_;
-    for (int j = 0; j < K; ++j) {
-      if (!working_[j]) JF_.row(M + j).setZero();  // outside the working set: no row in the QP
+    if constexpr (R != 0) JF_ = J_;
+    for (int j = 0; j < k_; ++j) {
+      if (!working_[j]) JF_.row(m_ + j).setZero();  // outside the working set: no row in the QP
     }
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n_; ++i) {
       if (!held_[i]) continue;  // held variable: decoupled from the others, d_i = 0
       BF_.row(i).setZero();
       BF_.col(i).setZero();
       BF_(i, i) = 1.0;
       gF_(i) = 0.0;
-      if constexpr (R > 0) JF_.col(i).setZero();
+      if constexpr (R != 0) JF_.col(i).setZero();
     }
     // BF_ <- L with B = L L'; on loss of positive definiteness to rounding, back to Jacob's metric.
     if (!cholesky_in_place(BF_)) {
@@ -56,7 +56,7 @@ void gradient_projection_core<N, M, K>::compute_step(bool restoration) {
     }
     ghat_ = gF_;
     solve_lower_in_place(BF_, ghat_);  // ghat = L^-1 g
-    if constexpr (R > 0) {
+    if constexpr (R != 0) {
       JtT_ = JF_.transpose();
       solve_lower_in_place(BF_, JtT_);  // Jt' = L^-1 J'
       pseudo_inverse(JtT_, opts_.rank_tolerance, Jp_, svd_w_, svd_v_);  // Jt^+ = Jt'(Jt Jt')^-1 at full rank
@@ -74,15 +74,15 @@ void gradient_projection_core<N, M, K>::compute_step(bool restoration) {
     d_ = u_;
     solve_lower_transpose_in_place(BF_, d_);  // d = L^-T u
     bool changed = false;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n_; ++i) {
       if (held_[i] || released_[i]) continue;
       if ((at_lower(i) && d_(i) < 0.0) || (at_upper(i) && d_(i) > 0.0)) {
         held_[i] = true;  // on a bound and moving out of the box: hold (N&W §16.7)
         changed = true;
       }
     }
-    if constexpr (K > 0) {
-      if (!changed) changed = update_working_set(restoration);
+    if constexpr (K != 0) {
+      if (k_ > 0 && !changed) changed = update_working_set(restoration);
     }
     if (!changed) break;
   }
@@ -108,11 +108,11 @@ bool gradient_projection_core<N, M, K>::update_working_set(bool restoration) {
   // A working inequality whose linearisation the step still violates cannot be met with the held bounds: release
   // the held variables along which moving into the box decreases it.
   bool released = false;
-  for (int j = 0; j < K; ++j) {
-    if (!working_[j] || !(scaled_inequality(j) + J_.row(M + j).dot(d_) > opts_.constraint_tolerance)) continue;
-    for (int i = 0; i < N; ++i) {
+  for (int j = 0; j < k_; ++j) {
+    if (!working_[j] || !(scaled_inequality(j) + J_.row(m_ + j).dot(d_) > opts_.constraint_tolerance)) continue;
+    for (int i = 0; i < n_; ++i) {
       if (!held_[i] || !(hi_(i) > lo_(i))) continue;
-      if ((at_lower(i) && J_(M + j, i) < 0.0) || (at_upper(i) && J_(M + j, i) > 0.0)) {
+      if ((at_lower(i) && J_(m_ + j, i) < 0.0) || (at_upper(i) && J_(m_ + j, i) > 0.0)) {
         held_[i] = false;
         released_[i] = true;
         released = true;
@@ -122,9 +122,9 @@ bool gradient_projection_core<N, M, K>::update_working_set(bool restoration) {
   if (released) return true;
   int add = -1;
   double worst = opts_.constraint_tolerance;
-  for (int j = 0; j < K; ++j) {
+  for (int j = 0; j < k_; ++j) {
     if (working_[j] || dropped_[j]) continue;
-    const double linearised = scaled_inequality(j) + J_.row(M + j).dot(d_);
+    const double linearised = scaled_inequality(j) + J_.row(m_ + j).dot(d_);
     if (linearised > worst) {
       worst = linearised;
       add = j;
@@ -136,10 +136,10 @@ bool gradient_projection_core<N, M, K>::update_working_set(bool restoration) {
   }
   int drop = -1, release = -1;
   double most = 0.0;
-  for (int j = 0; j < K; ++j) {
+  for (int j = 0; j < k_; ++j) {
     if (!working_[j]) continue;
-    if (lambda_qp_(M + j) > most) {
-      most = lambda_qp_(M + j);
+    if (lambda_qp_(m_ + j) > most) {
+      most = lambda_qp_(m_ + j);
       drop = j;
     }
   }
@@ -148,7 +148,7 @@ bool gradient_projection_core<N, M, K>::update_working_set(bool restoration) {
   else tmp_n_.noalias() = B_ * d_;
   if (!restoration) tmp_n_ += g_;
   tmp_n_.noalias() -= J_.transpose() * lambda_qp_;
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < n_; ++i) {
     if (!held_[i] || !(hi_(i) > lo_(i))) continue;
     if (wrong_bound_sign(i, tmp_n_) > most) {
       most = wrong_bound_sign(i, tmp_n_);
@@ -172,30 +172,30 @@ bool gradient_projection_core<N, M, K>::update_working_set(bool restoration) {
 template <int N, int M, int K>
 void gradient_projection_core<N, M, K>::compute_optimality() {
   gF_ = g_;
-  if constexpr (R > 0) JF_ = J_;
+  if constexpr (R != 0) JF_ = J_;
   active_count_ = 0;
   active_inequality_count_ = 0;
-  for (int j = 0; j < K; ++j) {
+  for (int j = 0; j < k_; ++j) {
     if (working_[j] && scaled_inequality(j) >= -opts_.constraint_tolerance) ++active_inequality_count_;
-    else JF_.row(M + j).setZero();
+    else JF_.row(m_ + j).setZero();
   }
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < n_; ++i) {
     if (!held_[i]) continue;
     ++active_count_;
     gF_(i) = 0.0;
-    if constexpr (R > 0) JF_.col(i).setZero();
+    if constexpr (R != 0) JF_.col(i).setZero();
   }
-  if constexpr (R > 0) {
+  if constexpr (R != 0) {
     JtT_ = JF_.transpose();
     pseudo_inverse(JtT_, opts_.rank_tolerance, Jpe_, svd_w_, svd_v_);
     lambda_ls_.noalias() = Jpe_.transpose() * gF_;  // lambda = argmin ||g - J' lambda|| = (J J')^-1 J g
     pg_ = gF_;
     pg_.noalias() -= JF_.transpose() * lambda_ls_;  // P g = g - J'(J J')^-1 J g   (N&W eq. 16.32)
     cs_ = c_.cwiseQuotient(scale_);
-    if constexpr (K > 0) {  // grad of (||c||^2 + ||max(0, g)||^2) / 2, every violated inequality included
-      cs_.template tail<K>() = cs_.template tail<K>().cwiseMax(0.0);
+    if (k_ > 0) {  // grad of (||c||^2 + ||max(0, g)||^2) / 2, every violated inequality included
+      tail_of<K>(cs_, k_) = tail_of<K>(cs_, k_).cwiseMax(0.0);
       tmp_n_.noalias() = J_.transpose() * cs_;
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < n_; ++i) {
         if (held_[i]) tmp_n_(i) = 0.0;
       }
     } else {
@@ -208,11 +208,11 @@ void gradient_projection_core<N, M, K>::compute_optimality() {
   pg_norm_ = pg_.template lpNorm<Eigen::Infinity>();
   // Dual feasibility (N&W eq. 12.34d): nu = -lambda >= 0 of the active inequalities and the bound multipliers
   // z = grad f - A'lambda of the held variables.
-  if constexpr (K > 0) {
-    pg_norm_ = std::max(pg_norm_, lambda_ls_.template tail<K>().maxCoeff());
+  if (k_ > 0) {
+    pg_norm_ = std::max(pg_norm_, tail_of<K>(lambda_ls_, k_).maxCoeff());
     tmp_n_ = g_;
     tmp_n_.noalias() -= J_.transpose() * lambda_ls_;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n_; ++i) {
       if (held_[i] && hi_(i) > lo_(i)) pg_norm_ = std::max(pg_norm_, wrong_bound_sign(i, tmp_n_));
     }
   }
@@ -224,7 +224,8 @@ void gradient_projection_core<N, M, K>::compute_optimality() {
 /// multipliers makes phi reject good steps along curved constraints (Maratos effect, N&W §15.5).
 template <int N, int M, int K>
 void gradient_projection_core<N, M, K>::update_penalty() {
-  if constexpr (R > 0) {
+  if constexpr (R != 0) {
+    if (r_ == 0) return;  // sized at run time without rows: no penalty
     const double required = lambda_qp_.template lpNorm<Eigen::Infinity>();
     mu_ = std::max(required, 0.5 * (mu_ + required));
   }
