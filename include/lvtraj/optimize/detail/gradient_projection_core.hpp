@@ -101,8 +101,13 @@ class gradient_projection_core {
     released_.setConstant(n, false);
     working_.setConstant(k, false);
     dropped_.setConstant(k, false);
-    if (m_ > 0) head_of<M>(scale_, m_) = opts_.c_scale;
-    if (k_ > 0) tail_of<K>(scale_, k_) = opts_.g_scale;
+    // `if constexpr (M != 0)` and the like below compile nothing for a size fixed at 0 (compile time).
+    if constexpr (M != 0) {
+      if (m_ > 0) head_of<M>(scale_, m_) = opts_.c_scale;
+    }
+    if constexpr (K != 0) {
+      if (k_ > 0) tail_of<K>(scale_, k_) = opts_.g_scale;
+    }
   }
 
   /// A scale vector of a run-time size: empty means all ones; otherwise it must have `size` entries.
@@ -151,17 +156,26 @@ class gradient_projection_core {
   /// Scaled inf-norm violation: max(||c||_inf, max_i max(0, g_i)).
   double violation_inf(const rows& c) const {
     double v = 0.0;
-    if (m_ > 0) v = head_of<M>(c, m_).cwiseQuotient(head_of<M>(scale_, m_)).template lpNorm<Eigen::Infinity>();
-    if (k_ > 0) v = std::max(v, tail_of<K>(c, k_).cwiseQuotient(tail_of<K>(scale_, k_)).maxCoeff());
+    if constexpr (M != 0) {
+      if (m_ > 0) v = head_of<M>(c, m_).cwiseQuotient(head_of<M>(scale_, m_)).template lpNorm<Eigen::Infinity>();
+    }
+    if constexpr (K != 0) {
+      if (k_ > 0) v = std::max(v, tail_of<K>(c, k_).cwiseQuotient(tail_of<K>(scale_, k_)).maxCoeff());
+    }
     return v;
   }
   /// L1 violation of scaled rows v: ||v_E||_1 + sum_i max(0, v_I,i) (the penalty term of N&W eq. 15.24).
   template <class V>
   double l1_violation(const Eigen::MatrixBase<V>& v) const {
-    if (r_ == 0) return 0.0;
-    if (k_ == 0) return v.template lpNorm<1>();
-    if (m_ == 0) return v.cwiseMax(0.0).sum();
-    return head_of<M>(v, m_).template lpNorm<1>() + tail_of<K>(v, k_).cwiseMax(0.0).sum();
+    if constexpr (R == 0) return 0.0;
+    else if constexpr (K == 0) return v.template lpNorm<1>();
+    else if constexpr (M == 0) return v.cwiseMax(0.0).sum();
+    else {  // M and K positive or Eigen::Dynamic
+      if (r_ == 0) return 0.0;
+      if (k_ == 0) return v.template lpNorm<1>();
+      if (m_ == 0) return v.cwiseMax(0.0).sum();
+      return head_of<M>(v, m_).template lpNorm<1>() + tail_of<K>(v, k_).cwiseMax(0.0).sum();
+    }
   }
   double violation_1(const rows& c) const { return l1_violation(c.cwiseQuotient(scale_)); }
   /// Exact L1 penalty merit, scaled: phi = wf f / f_scale + mu (||c||_1 + sum max(0, g_i)) (N&W eq. 15.24).
@@ -219,12 +233,16 @@ class gradient_projection_core {
     out.status = why;
     out.x = x_;
     out.f = f_;
-    if (m_ > 0) out.c = head_of<M>(c_, m_);
-    if (k_ > 0) out.g = tail_of<K>(c_, k_);
-    // lambda_x = f_scale * lambda_z / c_scale, from grad_z f / f_scale = J_z' lambda_z.
-    if (m_ > 0) out.multipliers = (opts_.f_scale * head_of<M>(lambda_ls_, m_)).cwiseQuotient(opts_.c_scale);
-    if (k_ > 0)  // nu = -lambda of the inequality rows
+    if constexpr (M != 0) {
+      out.c = head_of<M>(c_, m_);
+      // lambda_x = f_scale * lambda_z / c_scale, from grad_z f / f_scale = J_z' lambda_z.
+      out.multipliers = (opts_.f_scale * head_of<M>(lambda_ls_, m_)).cwiseQuotient(opts_.c_scale);
+    }
+    if constexpr (K != 0) {
+      out.g = tail_of<K>(c_, k_);
+      // nu = -lambda of the inequality rows
       out.inequality_multipliers = (-opts_.f_scale * tail_of<K>(lambda_ls_, k_)).cwiseQuotient(opts_.g_scale);
+    }
     out.iterations = iterations;
     out.function_evaluations = nfev_;
     out.derivative_evaluations = ndev_;

@@ -192,14 +192,14 @@ void gradient_projection_core<N, M, K>::compute_optimality() {
     pg_ = gF_;
     pg_.noalias() -= JF_.transpose() * lambda_ls_;  // P g = g - J'(J J')^-1 J g   (N&W eq. 16.32)
     cs_ = c_.cwiseQuotient(scale_);
-    if (k_ > 0) {  // grad of (||c||^2 + ||max(0, g)||^2) / 2, every violated inequality included
+    if (K == 0 || k_ == 0) {
+      tmp_n_.noalias() = JF_.transpose() * cs_;  // grad of ||c||^2 / 2
+    } else if constexpr (K != 0) {  // grad of (||c||^2 + ||max(0, g)||^2) / 2, every violated inequality included
       tail_of<K>(cs_, k_) = tail_of<K>(cs_, k_).cwiseMax(0.0);
       tmp_n_.noalias() = J_.transpose() * cs_;
       for (int i = 0; i < n_; ++i) {
         if (held_[i]) tmp_n_(i) = 0.0;
       }
-    } else {
-      tmp_n_.noalias() = JF_.transpose() * cs_;  // grad of ||c||^2 / 2
     }
     infeasibility_gradient_ = tmp_n_.template lpNorm<Eigen::Infinity>();
   } else {
@@ -208,12 +208,14 @@ void gradient_projection_core<N, M, K>::compute_optimality() {
   pg_norm_ = pg_.template lpNorm<Eigen::Infinity>();
   // Dual feasibility (N&W eq. 12.34d): nu = -lambda >= 0 of the active inequalities and the bound multipliers
   // z = grad f - A'lambda of the held variables.
-  if (k_ > 0) {
-    pg_norm_ = std::max(pg_norm_, tail_of<K>(lambda_ls_, k_).maxCoeff());
-    tmp_n_ = g_;
-    tmp_n_.noalias() -= J_.transpose() * lambda_ls_;
-    for (int i = 0; i < n_; ++i) {
-      if (held_[i] && hi_(i) > lo_(i)) pg_norm_ = std::max(pg_norm_, wrong_bound_sign(i, tmp_n_));
+  if constexpr (K != 0) {
+    if (k_ > 0) {
+      pg_norm_ = std::max(pg_norm_, tail_of<K>(lambda_ls_, k_).maxCoeff());
+      tmp_n_ = g_;
+      tmp_n_.noalias() -= J_.transpose() * lambda_ls_;
+      for (int i = 0; i < n_; ++i) {
+        if (held_[i] && hi_(i) > lo_(i)) pg_norm_ = std::max(pg_norm_, wrong_bound_sign(i, tmp_n_));
+      }
     }
   }
 }
