@@ -3,7 +3,8 @@
 /// with a zero objective. Solved by gradient_projection it is Jacob's restoration alone (minimum-norm Gauss-Newton
 /// steps on c(x) = 0 and on the violated or active g(x) <= 0): Newton shooting on the constraints, used to put a
 /// stochastic (PSO) point onto the constraints before the objective is optimised. Where P gives its own
-/// derivatives (provides_derivatives), so does this problem: P's Jacobian, and a zero gradient.
+/// derivatives (provides_derivatives), so does this problem: P's Jacobian, and a zero gradient. Sizes given at run
+/// time pass through (variable_count() etc., concepts.hpp).
 #include "lvtraj/optimize/concepts.hpp"
 
 namespace lvtraj::optimize {
@@ -20,8 +21,17 @@ class feasibility_problem {
   explicit feasibility_problem(const P& p) : p_(p) {}
   feasibility_problem(const P&&) = delete;  // keeps a reference: no temporaries
 
-  [[nodiscard]] auto lower_bounds() const { return p_.lower_bounds(); }
-  [[nodiscard]] auto upper_bounds() const { return p_.upper_bounds(); }
+  [[nodiscard]] decltype(auto) lower_bounds() const { return p_.lower_bounds(); }
+  [[nodiscard]] decltype(auto) upper_bounds() const { return p_.upper_bounds(); }
+  [[nodiscard]] int variable_count() const requires(num_variables == Eigen::Dynamic) {
+    return optimize::variable_count(p_);
+  }
+  [[nodiscard]] int constraint_count() const requires(num_constraints == Eigen::Dynamic) {
+    return optimize::constraint_count(p_);
+  }
+  [[nodiscard]] int inequality_count() const requires(num_inequalities == Eigen::Dynamic) {
+    return optimize::inequality_count(p_);
+  }
   bool evaluate(const variables& x, double& f, constraints& c) const
     requires(num_inequalities == 0)
   {
