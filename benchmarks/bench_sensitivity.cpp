@@ -95,13 +95,13 @@ void report(benchmark::State& state, const Summary& r, const char* result_name, 
   state.counters[result_name] = result;
 }
 
-/// The direct optimisation from the paper's point: finite differences (range(1) = 0) or exact derivatives (1),
-/// one thread.
+/// The direct optimisation from the paper's point: finite differences (range(1) = 0) or exact derivatives (1), on
+/// range(2) threads (the finite differences' partials; the exact derivatives run on the calling thread). Wall time.
 void BM_maximise_payload(benchmark::State& state) {
   const auto p = make_problem(rtol_of(state));
   const lvtraj::mission::with_flight_derivatives<problem> exact(p);
   auto o = lvtraj::mission::default_options(p);
-  o.threads = 1;
+  o.threads = static_cast<int>(state.range(2));
   for (auto _ : state) {
     const auto r = state.range(1) == 0 ? lvtraj::mission::maximise_payload(p, paper_point(), o).summary
                                        : lvtraj::mission::maximise_payload(exact, paper_point(), o).summary;
@@ -159,6 +159,6 @@ BENCHMARK(BM_gto_solve<9>)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_flights)->Args({10, 0})->Args({12, 0})->Args({10, 1})->Args({12, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_derivatives_dual)->Arg(10)->Arg(12)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_derivatives_autodiff)->Arg(10)->Arg(12)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_maximise_payload)->Args({10, 0})->Args({10, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_maximise_payload)->Args({10, 0, 1})->Args({10, 0, 2})->Args({10, 1, 1})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
