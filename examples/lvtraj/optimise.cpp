@@ -57,7 +57,7 @@ void require_supported(const deck::description& d) {
     require((m.target.type == "circular" || (elliptic && m.target.injection == "at_perigee")) && !m.target.inclination,
             "mission.target", m.target.type, "a circular target, or an elliptic one injected at_perigee, without inclination_deg" + with);
     require(!elliptic || (m.method == "direct" && m.path_limits.empty()), "mission.target.type", m.target.type,
-            "\"circular\" with method " + m.method + (m.path_limits.empty() ? "" : " or path_constraints"));
+            "\"circular\" with " + (m.method != "direct" ? "method " + m.method : std::string("path_constraints")));
     require(m.steering.knot == "first_burnout", "mission.steering.knot", m.steering.knot, "\"first_burnout\"");
     require(!m.launch_delay.given && (!m.final_burn_min_fraction || hybrid), "mission.variables", deck::json::object(),
             "only payload_kg and coast_s (and final_burn with the methods hybrid and direct_then_polish)" + with);

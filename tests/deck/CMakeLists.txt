@@ -136,6 +136,11 @@ injected_orbit.apogee_altitude_km:799.99:800.01" -P ${_figures})
            --set "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}")
   set_tests_properties(lvtraj_optimise_elliptic_hybrid PROPERTIES PASS_REGULAR_EXPRESSION
     "mission.target.type = \"elliptic\": must be \"circular\" with method hybrid \\(lvtraj optimise supports")
+  add_test(NAME lvtraj_optimise_elliptic_path COMMAND lvtraj_command optimise ${_missions}/vls1.json --out ${_out}/unsupported
+           --set "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}"
+           --set "mission.path_constraints={\"dynamic_pressure_Pa\": 66000}")
+  set_tests_properties(lvtraj_optimise_elliptic_path PROPERTIES PASS_REGULAR_EXPRESSION
+    "mission.target.type = \"elliptic\": must be \"circular\" with path_constraints \\(lvtraj optimise supports")
   add_test(NAME lvtraj_optimise_elliptic_free COMMAND lvtraj_command optimise ${_missions}/vls1.json --out ${_out}/unsupported
            --set "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800, \"injection\": \"free\"}")
   set_tests_properties(lvtraj_optimise_elliptic_free PROPERTIES PASS_REGULAR_EXPRESSION

@@ -411,7 +411,8 @@ template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosp
 /// as in hybrid_method. No swarm: a fraction of its cost (the swarm is ~7,500 vacuum flights); where the direct
 /// pitch is a poor start for the costate-free law the polish does not converge and its status says so (the
 /// hybrid method is then the one to run). `swarm` in the result is empty (no iterations, no evaluations).
-/// \throws lvtraj::invalid_input for max_polish_restarts < 0
+/// \throws lvtraj::invalid_input for max_starts < 1 or max_polish_restarts < 0, or when the direct optimum does not
+/// fly through its coast (continued_direct_start)
 template <class Formulation, std::size_t CoastIndex, class Vehicle, class Atmosphere>
 [[nodiscard]] auto direct_then_polish(const hybrid_setup<Vehicle, Atmosphere>& setup, const hybrid_options& opt = {}) {
   using P1 = min_propellant_problem<Formulation, Vehicle, Atmosphere, CoastIndex>;

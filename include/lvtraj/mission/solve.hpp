@@ -50,10 +50,6 @@ template <class Problem>
   return o;
 }
 
-/// The gradient-projection solve, restarted from where it stopped (fresh quasi-Newton metric) while it stops
-/// short (iteration limit, stalled) and restarts remain: on VLS-Alfa the metric built along the curved valley of the
-/// hybrid mode (i) crawls (200 iterations, ||P g|| 4e-3) while a restart converges in 20-45 iterations; a solve
-/// that converges the first time is untouched.
 /// The work of several solves: evaluations (flights, finite differences included) and derivative calls.
 struct solver_work {
   int evaluations = 0;
@@ -65,6 +61,10 @@ struct solver_work {
   }
 };
 
+/// The gradient-projection solve, restarted from where it stopped (fresh quasi-Newton metric) while it stops
+/// short (iteration limit, stalled) and restarts remain: on VLS-Alfa the metric built along the curved valley of the
+/// hybrid mode (i) crawls (200 iterations, ||P g|| 4e-3) while a restart converges in 20-45 iterations; a solve
+/// that converges the first time is untouched.
 /// \param work  where the work of every solve, restarts included, is added (if given)
 template <class Problem>
 [[nodiscard]] auto polish(const Problem& p, const typename optimize::gradient_projection<Problem>::options& o,
