@@ -84,12 +84,13 @@ void BM_derivatives_dual(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-/// An optimisation's counters: flights (evaluate() calls, and one per derivatives() call: its nominal flight),
-/// derivative calls, iterations and the result.
+/// An optimisation's counters: flights (evaluate() calls: a derivatives() call replays the flight evaluate() flew
+/// last at its point, mission::with_flight_derivatives, which the optimiser's calls always are: counted once, 19 of
+/// 19 on VLS-1 and 35 of 35 on the transfer orbit), derivative calls (replays), iterations and the result.
 template <class Summary>
 void report(benchmark::State& state, const Summary& r, const char* result_name, double result) {
   if (!r.converged()) state.SkipWithError("not converged");
-  state.counters["flights"] = r.function_evaluations + r.derivative_evaluations;
+  state.counters["flights"] = r.function_evaluations;
   state.counters["derivative_calls"] = r.derivative_evaluations;
   state.counters["iterations"] = r.iterations;
   state.counters[result_name] = result;

@@ -78,6 +78,47 @@ TEST(FlightSensitivities, TransferOrbitMatchesCentralDifferences) {
 
 namespace {
 
+// with_flight_derivatives remembers the flight evaluate() flew last on the thread and, when asked for the
+// derivatives at that point, replays it instead of flying it again. The derivatives must be bit for bit those of a
+// derivative call that flies (differentiate()), and a remembered flight must never stand in for another point or
+// another problem of the same type (here: the same vehicle and x at another tolerance, whose steps differ).
+TEST(FlightSensitivities, ADerivativeCallReplaysTheLastEvaluatedFlightOnlyAtItsPointAndProblem) {
+  const mission::with_flight_derivatives<vls1_problem> loose(make_vls1(1e-10)), tight(make_vls1(1e-12));
+  const auto x = paper_point();
+  auto y = x;
+  y[0] += 1.0;  // 1 kg more payload
+  const auto expect_flown = [](const auto& problem, const vls1_problem::variables& at) {
+    vls1_problem::variables g;
+    optimize::stacked_jacobian<vls1_problem> j;
+    ASSERT_TRUE(problem.derivatives(at, g, j));
+    const auto flown = mission::differentiate(static_cast<const vls1_problem&>(problem), at);
+    ASSERT_TRUE(flown.ok);
+    for (int i = 0; i < vls1_problem::num_variables; ++i) EXPECT_EQ(g[i], flown.gradient[i]) << "df/dx_" << i;
+    for (int r = 0; r < vls1_problem::num_constraints; ++r)
+      for (int i = 0; i < vls1_problem::num_variables; ++i) EXPECT_EQ(j(r, i), flown.jacobian(r, i)) << "dc_" << r << "/dx_" << i;
+  };
+  double f = 0.0;
+  vls1_problem::constraints c;
+  ASSERT_TRUE(loose.evaluate(x, f, c));
+  expect_flown(loose, x);  // the remembered flight
+  ASSERT_TRUE(loose.evaluate(x, f, c));
+  expect_flown(loose, y);  // another point: flown
+  ASSERT_TRUE(loose.evaluate(x, f, c));
+  expect_flown(tight, x);  // another problem at the same point: flown
+  // and the two problems' derivatives do differ (the check above can tell them apart)
+  vls1_problem::variables g_loose, g_tight;
+  optimize::stacked_jacobian<vls1_problem> j_loose, j_tight;
+  ASSERT_TRUE(loose.evaluate(x, f, c) && loose.derivatives(x, g_loose, j_loose));
+  ASSERT_TRUE(tight.derivatives(x, g_tight, j_tight));
+  EXPECT_NE(j_loose, j_tight);
+  // evaluate() gives what the problem without derivatives gives
+  double f_plain = 0.0;
+  vls1_problem::constraints c_plain;
+  ASSERT_TRUE(static_cast<const vls1_problem&>(loose).evaluate(x, f_plain, c_plain) && loose.evaluate(x, f, c));
+  EXPECT_EQ(f, f_plain);
+  EXPECT_EQ(c, c_plain);
+}
+
 TEST(FlightSensitivities, Vls1OptimiserWithExactDerivativesFindsTheSamePayload) {
   const auto p = make_vls1(1e-10);  // today's setting of the main job
   const mission::with_flight_derivatives<vls1_problem> exact(p);

@@ -49,6 +49,8 @@ class trajectory_problem {
   using controls_type = Controls;
   using target_type = Target;
   using variables = optimize::vector<num_variables>;
+  using start_type = Start;
+  using objective_type = Objective;
   using constraints = optimize::vector<num_constraints>;
   using steering_type = typename Controls::steering_type;
   using environment_type = dynamics::environment<Atmosphere>;
@@ -164,6 +166,28 @@ class trajectory_problem {
     return evaluate_all(x, f, c, g);
   }
 
+  /// evaluate()'s work with the flights' options given: `lower` for a lower flight (after_lower_flight), `flight` for
+  /// the flight (e.g. logging their accepted steps: mission/sensitivity.hpp). The plan at x, or nullopt when the
+  /// flight (or its lower part) does not reach its end; `steps` (if given) receives the flight's accepted steps.
+  [[nodiscard]] std::optional<plan> evaluate_with(const variables& x, double& f, constraints& c, inequalities& g,
+                                                  const simulate::options& lower, const simulate::options& flight,
+                                                  std::size_t* steps = nullptr) const {
+    auto p = plan_at(x, lower);
+    if (!p) return std::nullopt;
+    const auto flown = fly(*p, flight);
+    if (!flown.ok()) return std::nullopt;
+    if (steps != nullptr) *steps = flown.steps;
+    const auto r = residuals(*p, flown);
+    for (int k = 0; k < num_constraints; ++k) c[k] = r[static_cast<std::size_t>(k)];
+    if constexpr (num_inequalities > 0) {
+      // no peaks tracked: every slot is unlimited, and values() gives -1 whatever the peak
+      const auto v = path_.values(flown.peaks.value_or(simulate::path_peaks{}));
+      for (int k = 0; k < num_inequalities; ++k) g[k] = v[static_cast<std::size_t>(k)];
+    }
+    f = objective_.value(*p, flown);
+    return p;
+  }
+
   /// The same problem on another model vehicle (trade studies, trade factors).
   [[nodiscard]] trajectory_problem with_model(Vehicle model) const {
     trajectory_problem q = *this;
@@ -183,19 +207,7 @@ class trajectory_problem {
 
  private:
   bool evaluate_all(const variables& x, double& f, constraints& c, inequalities& g) const {
-    const auto p = plan_at(x);
-    if (!p) return false;
-    const auto flight = fly(*p);
-    if (!flight.ok()) return false;
-    const auto r = residuals(*p, flight);
-    for (int k = 0; k < num_constraints; ++k) c[k] = r[static_cast<std::size_t>(k)];
-    if constexpr (num_inequalities > 0) {
-      // no peaks tracked: every slot is unlimited, and values() gives -1 whatever the peak
-      const auto v = path_.values(flight.peaks.value_or(simulate::path_peaks{}));
-      for (int k = 0; k < num_inequalities; ++k) g[k] = v[static_cast<std::size_t>(k)];
-    }
-    f = objective_.value(*p, flight);
-    return true;
+    return evaluate_with(x, f, c, g, flight_, flight_).has_value();
   }
 
   Vehicle model_;
