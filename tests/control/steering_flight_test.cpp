@@ -214,7 +214,9 @@ TEST(ByPhaseFlight, FliesTheHybridMethodsTwoLawsInOneFlight) {
 // VLS-1 under the paper's pitch program, default options, and the costate-free arc above: the final states printed
 // (%a) by the kernel on this toolchain (GCC 12, x86-64 SSE2, no FMA): first recorded at main 942735a, before the
 // steering context grew, and checked bit-identical then; recorded again after issue 10's kernel fixes (exact event
-// masses: the final masses are now exactly 440 and 800 kg; the charts at singularities), which move the last bits.
+// masses: the final masses are now exactly 440 and 800 kg; the charts at singularities), which move the last bits;
+// the Cartesian flight's again after issue 12's Cartesian kinematics (the horizontal velocity from r^2: roundoff
+// that moves its end by 1e-9 relative, 5 mm, its integration error at this tolerance; the others kept every bit).
 // A law that does not read the richer context must not change a bit. Flown with the step control they were recorded
 // under (odeint's, steps across the atmosphere's kinks, the start-up chart left at 5 m/s): issue 12's default step
 // control takes other steps.
@@ -248,8 +250,8 @@ TEST(ExistingLaws, FlyBitIdenticallyToTheKernelBefore) {
        0x1.c706d679d7f14p+6, 0x1.b88p+8});
   expect_bits<dynamics::cartesian>(
       fly_paper(dynamics::cartesian{}),
-      {0x1.81876cb36775ap+22, -0x1.4a42eaefaa434p+21, -0x1.03d6df3cb20d5p+18, 0x1.770d3c631c43ep+11, 0x1.b4ccefededdb7p+12,
-       0x1.c706d6593c172p+6, 0x1.b88p+8});
+      {0x1.81876cabb318dp+22, -0x1.4a42eaf234ea3p+21, -0x1.03d6df39ac258p+18, 0x1.770d3c44baec3p+11, 0x1.b4ccefecd5eb5p+12,
+       0x1.c706d67380836p+6, 0x1.b88p+8});
   const upper_stage_arc arc;
   const auto cf = control::costate_free::from_scaled(12.0 * deg, -1.3, arc.r0, arc.v0);
   const auto res = simulate::fly<dynamics::inertial_orbit_plane>(arc.veh, arc.env, cf, recorded_step_control(), arc.ic);

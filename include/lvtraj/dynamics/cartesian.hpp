@@ -19,12 +19,17 @@ struct cartesian {
     kinematics<Scalar> k;
     const vec3<Scalar> R(s[x], s[y], s[z]);
     k.v_inertial = vec3<Scalar>(s[vx], s[vy], s[vz]);
-    k.r = R.norm();
+    // The horizontal part of v from r^2 (v - (r . v) r / r^2), not from up = r / |r|: its square root and division
+    // then run beside r's instead of after them (the chain sqrt -> divide -> sqrt -> divide was a third of a
+    // right-hand side's time: perf, BENCHMARKS.md).
+    const Scalar r2 = R.squaredNorm();
+    const Scalar rv = k.v_inertial.dot(R);
+    k.r = sqrt(r2);
     k.up = R / k.r;
     const Scalar w = e.rotation_rate();
     k.v_relative = k.v_inertial - vec3<Scalar>(-w * R[1], w * R[0], Scalar(0));  // v - omega_E z x r
-    k.u = k.v_inertial.dot(k.up);
-    const vec3<Scalar> horizontal = k.v_inertial - k.u * k.up;
+    k.u = rv / k.r;
+    const vec3<Scalar> horizontal = k.v_inertial - Scalar(rv / r2) * R;
     k.v = horizontal.norm();
     k.e_theta = horizontal / k.v;
     k.e_h = k.up.cross(k.e_theta);
