@@ -92,7 +92,7 @@ int main(int argc, char** argv) try {
                "< the first burnout, min(core.burn_time_s, boosters.burn_time_s) = " + example::full_precision(first_burnout));
   args.validate_model([&] {
     using F = dynamics::inertial_orbit_plane;
-    for (const auto knot : {mission::pitch_knot::first_element_end, mission::pitch_knot::first_burnout}) {
+    for (const auto knot : {mission::pitch_knot::first_stage_end, mission::pitch_knot::first_burnout}) {
       const auto p = make_problem<F>(in, knot);
       (void)p.plan_at(start<F>(knot));
     }
@@ -116,7 +116,7 @@ int main(int argc, char** argv) try {
   std::printf("\n%-46s | %12s | %9s %9s %9s | %-10s | %-26s | %s\n", "case", "payload [kg]", "b1 [deg]", "b2 [deg]",
               "b3 [deg]", "optimiser", "dr [m], du, dv [m/s]", "max altitude");
   double payload_first = 0.0, payload_second = 0.0;
-  for (const auto knot : {mission::pitch_knot::first_element_end, mission::pitch_knot::first_burnout}) {
+  for (const auto knot : {mission::pitch_knot::first_stage_end, mission::pitch_knot::first_burnout}) {
     const std::string tag = knot == mission::pitch_knot::first_burnout ? "booster_separation_knot" : "core_burnout_knot";
     const auto s1 = solve<dynamics::inertial_orbit_plane>(in, knot);
     const auto s2 = solve<dynamics::planet_fixed>(in, knot);

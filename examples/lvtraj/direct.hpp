@@ -1,7 +1,7 @@
 #pragma once
 // The direct method's problem for a deck (shared by optimise.cpp, path.cpp, elliptic.cpp and hybrid.cpp): maximum
 // payload to a circular orbit (or an elliptic one injected at perigee: Target), the paper's polynomial pitch (knot at
-// the first burnout), with the vehicle's free coast (CoastIndex 0: the sequence's element) or without
+// the deck's mission.steering.knot), with the vehicle's free coast (CoastIndex 0: the sequence's element) or without
 // (mission::no_coast), in the 1st formulation; with the deck's path constraints (deck_path_limits: one slot per path
 // quantity) or none.
 #include <chrono>
@@ -64,7 +64,7 @@ direct_problem<CoastIndex, Path, Target> make_direct_problem(const lvtraj::deck:
   Path path{};
   if constexpr (Path::count > 0) path = path_limits_of(d);
   return {lvtraj::deck::make_vehicle(d.vehicle), lvtraj::deck::make_environment(d.environment), target_of<Target>(d.mission.target),
-          d.mission.steering.vertical_rise, flight_options_of(d), direct_bounds_of(d), lvtraj::mission::pitch_knot::first_burnout,
+          d.mission.steering.vertical_rise, flight_options_of(d), direct_bounds_of(d), lvtraj::deck::pitch_knot_of(d.mission.steering),
           path};
 }
 

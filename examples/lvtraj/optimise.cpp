@@ -2,7 +2,8 @@
 // Each shape is one problem instantiation in its own translation unit (~15 s of compile each), chosen by the deck's
 // steering family:
 //   polynomial_pitch      the direct method (mission/max_payload.hpp, 1st formulation): maximum payload to a circular
-//                         orbit without an inclination, the paper's pitch (knot at the first burnout), with or without
+//                         orbit without an inclination, the paper's pitch (knot at the first burnout, or at the first
+//                         stage's end with the direct method), with or without
 //                         the vehicle's one free coast (this file), with path constraints (path.cpp), or to an
 //                         elliptic orbit injected at perigee (elliptic.cpp); and the hybrid method or its polish
 //                         alone (direct_then_polish) after it (hybrid.cpp);
@@ -28,7 +29,7 @@ namespace {
 using namespace lvtraj;
 
 const char* supported =
-    "three shapes, by mission.steering.family: polynomial_pitch (knot first_burnout) with objective maximum_payload to a "
+    "three shapes, by mission.steering.family: polynomial_pitch (knot first_burnout, or first_stage_end with method direct) with objective maximum_payload to a "
     "circular target without inclination_deg, method direct, hybrid or direct_then_polish, optionally variables.coast_s "
     "(required by hybrid and direct_then_polish), or to an elliptic target with injection at_perigee without "
     "inclination_deg, method direct without path_constraints; "
@@ -58,7 +59,8 @@ void require_supported(const deck::description& d) {
             "mission.target", m.target.type, "a circular target, or an elliptic one injected at_perigee, without inclination_deg" + with);
     require(!elliptic || (m.method == "direct" && m.path_limits.empty()), "mission.target.type", m.target.type,
             "\"circular\" with " + (m.method != "direct" ? "method " + m.method : std::string("path_constraints")));
-    require(m.steering.knot == "first_burnout", "mission.steering.knot", m.steering.knot, "\"first_burnout\"");
+    require(m.steering.knot == "first_burnout" || m.method == "direct", "mission.steering.knot", m.steering.knot,
+            "\"first_burnout\" with method " + m.method);
     require(!m.launch_delay.given && (!m.final_burn_min_fraction || hybrid), "mission.variables", deck::json::object(),
             "only payload_kg and coast_s (and final_burn with the methods hybrid and direct_then_polish)" + with);
     require(!hybrid || m.coast.given, "mission.variables.coast_s", deck::json::object(), "given with the method " + m.method);

@@ -48,9 +48,17 @@ if(TARGET lvtraj_command)
   set_tests_properties(lvtraj_optimise_vls_alfa_direct_then_polish PROPERTIES PASS_REGULAR_EXPRESSION
     "direct +163\\.37 .*polish +163\\.59 \\| mode \\(i\\): margin 0\\.216 kg at the direct payload, zero-margin payload 163\\.60 kg \\(converged\\) \\| mode \\(ii\\): payload 163\\.59 kg \\(converged\\)")
   add_test(NAME lvtraj_optimise_unsupported COMMAND lvtraj_command optimise ${_missions}/vls1.json
-           --out ${_out}/unsupported --set mission.steering.knot=first_stage_end)
+           --out ${_out}/unsupported --set mission.steering.knot=first_stage_end --set mission.solver.method=hybrid)
   set_tests_properties(lvtraj_optimise_unsupported PROPERTIES PASS_REGULAR_EXPRESSION
-    "mission.steering.knot = \"first_stage_end\": must be \"first_burnout\" \\(lvtraj optimise supports")
+    "mission.steering.knot = \"first_stage_end\": must be \"first_burnout\" with method hybrid \\(lvtraj optimise supports")
+  # the knot at the first stage's end (Ariane 5: the core's burnout, the boosters long gone): the ariane5 example's
+  # 17 418.8 kg (README, its table) from the example's start for that knot
+  add_test(NAME lvtraj_optimise_ariane5_core_burnout_knot COMMAND lvtraj_command optimise ${_missions}/ariane5.json
+           --out ${_out}/ariane5_core_burnout --no-plots --set mission.steering.knot=first_stage_end
+           --set mission.variables.payload_kg.start=15000 --set mission.steering.beta_deg.start[0]=100
+           --set mission.steering.beta_deg.start[1]=20 --set mission.steering.beta_deg.start[2]=-20)
+  set_tests_properties(lvtraj_optimise_ariane5_core_burnout_knot PROPERTIES PASS_REGULAR_EXPRESSION
+    "direct +17418\\.[78][0-9] .*\\| converged")
 endif()
 
 # `lvtraj optimise` writes the JSON summary, the trajectory CSV (io::trajectory_csv_header) and the four figures, the

@@ -16,6 +16,7 @@
 #include "lvtraj/deck/description.hpp"
 #include "lvtraj/deck/reader.hpp"
 #include "lvtraj/dynamics/environment.hpp"
+#include "lvtraj/mission/controls.hpp"
 #include "lvtraj/vehicle/sequence.hpp"
 
 namespace lvtraj::deck {
@@ -86,36 +87,19 @@ using deck_sequence = vehicle::sequence<>;
   return env;
 }
 
-/// [s] the end of the vehicle's first sub-phase (the first burnout), of its first stage with its boosters (member 0
-/// or a booster group), and of its last sub-phase.
-struct phase_times {
-  double first_burnout = 0.0, first_stage_end = 0.0, final = 0.0;
-};
-[[nodiscard]] inline phase_times phase_times_of(const deck_vehicle& v) {
-  phase_times out;
-  const auto& s = v.element<0>();
-  double t = 0.0;
-  bool first = true, in_first_stage = true;
-  s.for_each_phase([&](const auto& ph) {
-    t += ph.duration;
-    if (first) out.first_burnout = t;
-    first = false;
-    const bool of_first_stage = (ph.member == 0 || ph.member >= static_cast<int>(s.num_stages)) && ph.end != vehicle::event_kind::coast_end;
-    if (in_first_stage && of_first_stage) out.first_stage_end = t;
-    else in_first_stage = false;
-  });
-  out.final = t;
-  return out;
+/// The deck's knot (mission.steering.knot) as the mission layer's.
+[[nodiscard]] inline mission::pitch_knot pitch_knot_of(const steering_description& s) {
+  return s.knot == "first_stage_end" ? mission::pitch_knot::first_stage_end : mission::pitch_knot::first_burnout;
 }
 
-/// The deck's polynomial pitch program at its start values (family polynomial_pitch): t_b1 at the deck's knot,
-/// t_bf at the end of the last sub-phase.
+/// The deck's polynomial pitch program at its start values (family polynomial_pitch): the optimiser's law
+/// (mission::polynomial_pitch_program), t_b1 at the deck's knot, t_bf at the end of the last sub-phase.
 [[nodiscard]] inline control::polynomial_pitch polynomial_pitch_of(const steering_description& s, const deck_vehicle& v) {
-  const auto t = phase_times_of(v);
-  const double t_b1 = s.knot == "first_stage_end" ? t.first_stage_end : t.first_burnout;
-  if (!(t_b1 > s.vertical_rise))
-    fail("mission.steering.vertical_rise_s", s.vertical_rise, "< the pitch program's first knot t_b1 = " + shortest(t_b1) + " s (" + s.knot + ")");
-  return {s.vertical_rise, t_b1, t.final, s.beta.start[0], s.beta.start[1], s.beta.start[2]};
+  const mission::polynomial_pitch_program program{s.vertical_rise, pitch_knot_of(s)};
+  const auto law = program.law(s.beta.start.data(), v, std::nullopt);
+  if (!(law.t_b1 > s.vertical_rise))
+    fail("mission.steering.vertical_rise_s", s.vertical_rise, "< the pitch program's first knot t_b1 = " + shortest(law.t_b1) + " s (" + s.knot + ")");
+  return law;
 }
 
 /// The one table size every deck flies (families angle_table and inertial_plane_table, 2 to table_nodes nodes): a

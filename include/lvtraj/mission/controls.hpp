@@ -85,8 +85,10 @@ struct launch_delay_variable {
 
 /// Where the pitch program's first knot t_b1 sits.
 enum class pitch_knot {
-  first_burnout,     ///< the end of the first sub-phase (VLS-1's 1st stage; Ariane 5's booster separation)
-  first_element_end  ///< the end of the first element (Ariane 5: the core's burnout, with the boosters long gone)
+  first_burnout,   ///< the end of the first sub-phase (VLS-1's 1st stage; Ariane 5's booster separation)
+  first_stage_end  ///< the end of the first stage with its boosters: a type list's first element (Ariane 5's
+                   ///< parallel core and boosters: the core's burnout, the boosters long gone), a sequence's stage
+                   ///< 0 and its booster groups (vehicle::sequence::first_stage_phase_count)
 };
 
 /// The paper's pitch program (Eq. 24, control::polynomial_pitch) with free beta1, beta2, beta3 [rad]; the vertical
@@ -115,21 +117,23 @@ struct polynomial_pitch_program {
   /// (every steering part's law_of takes it, mission/sensitivity.hpp) does not enter.
   template <class P, class V, class Duration, class Start>
   [[nodiscard]] control::basic_polynomial_pitch<P> law_of(const P* x, const V& v, Duration&& duration, const Start&) const {
+    // how many leading sub-phases end at t_b1
+    std::size_t knot_phases = 1;
+    if (knot == pitch_knot::first_stage_end) {
+      const auto& first = v.template element<0>();
+      if constexpr (requires { first.first_stage_phase_count(); }) knot_phases = first.first_stage_phase_count();
+      else {
+        knot_phases = 0;
+        first.for_each_phase([&](const auto&) { ++knot_phases; });
+      }
+    }
     P t_b1 = 0.0, t = 0.0;
-    bool knot_found = false;
     std::size_t k = 0;
     boost::hana::for_each(v.elements, [&](const auto& el) {
       el.for_each_phase([&](const auto& ph) {
         t += duration(ph, k++);
-        if (!knot_found && knot == pitch_knot::first_burnout) {
-          t_b1 = t;
-          knot_found = true;
-        }
+        if (k == knot_phases) t_b1 = t;
       });
-      if (!knot_found) {
-        t_b1 = t;
-        knot_found = true;
-      }
     });
     return {P(vertical_rise), t_b1, t, x[0], x[1], x[2]};
   }

@@ -232,6 +232,18 @@ struct sequence {
     });
     return at;
   }
+  /// How many leading sub-phases fly the first stage with its booster groups, up to the first stage's burnout (a
+  /// coast after it not included): the pitch program's knot pitch_knot::first_stage_end is at their end.
+  [[nodiscard]] std::size_t first_stage_phase_count() const {
+    std::size_t count = 0;
+    bool in_first_stage = true;
+    for_each_phase([&](const auto& ph) {
+      const bool of_first_stage = (ph.member == 0 || ph.member >= static_cast<int>(num_stages)) && ph.end != event_kind::coast_end;
+      if (in_first_stage && of_first_stage) ++count;
+      else in_first_stage = false;
+    });
+    return count;
+  }
 
  private:
   [[nodiscard]] static bool has_coast(const serial_stage& s) noexcept {
