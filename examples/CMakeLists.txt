@@ -26,13 +26,13 @@ target_link_libraries(dispersions PRIVATE lvtraj_dispersion_runner)
 
 # The `lvtraj` command (issue 11): missions from a JSON deck, installed as bin/lvtraj.
 lvtraj_add_example(lvtraj_command lvtraj/main.cpp lvtraj/optimise.cpp lvtraj/hybrid.cpp lvtraj/path.cpp lvtraj/elliptic.cpp lvtraj/elements.cpp
-                    lvtraj/inclined.cpp
+                    lvtraj/inclined.cpp lvtraj/phased.cpp
                     lvtraj/sweep.cpp lvtraj/dispersions.cpp)
 target_link_libraries(lvtraj_command PRIVATE lvtraj_dispersion_runner)
 set_target_properties(lvtraj_command PROPERTIES OUTPUT_NAME lvtraj UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 # The direct method's problems are compiled once for the three files that solve them (optimise, its hybrid
 # continuation and the campaign's nominal: one unity translation unit, 44 CPU-s instead of 113); the table shapes,
-# the polynomial pitch with path limits (path.cpp) or to an elliptic orbit (elliptic.cpp) and the command line keep their own translation units (they share
+# the polynomial pitch with path limits (path.cpp) or to an elliptic orbit (elliptic.cpp), the per-phase steering (phased.cpp) and the command line keep their own translation units (they share
 # no problem).
 set_source_files_properties(lvtraj/optimise.cpp lvtraj/hybrid.cpp lvtraj/dispersions.cpp PROPERTIES UNITY_GROUP direct)
 install(TARGETS lvtraj_command RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

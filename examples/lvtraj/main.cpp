@@ -26,6 +26,7 @@
 
 #include "../common/dispersion_runner.hpp"
 #include "optimise.hpp"
+#include "phased.hpp"
 
 namespace {
 
@@ -64,6 +65,10 @@ int fly(const std::string& file, const std::vector<std::string>& sets) {
   for (const auto& s : sets) std::printf("  --set %s\n", s.c_str());
   if (d.mission.steering.family == "polynomial_pitch") return fly_and_print(d, v, env, deck::polynomial_pitch_of(d.mission.steering, v));
   if (d.mission.steering.family == "angle_table") return fly_and_print(d, v, env, deck::angle_table_of(d.mission.steering));
+  if (d.mission.steering.family == deck::phased_family) {
+    const auto x0 = lvtraj_command::phased_start(d);
+    return fly_and_print(d, v, env, lvtraj_command::phased_steering_of(d, v).law(x0.data(), v, std::nullopt));
+  }
   return fly_and_print(d, v, env, deck::plane_table_of(d.mission.steering, d.environment.site));
 }
 

@@ -8,7 +8,9 @@
 //                         alone (direct_then_polish) after it (hybrid.cpp);
 //   angle_table           a fixed payload to all five elements of an orbit, maximum final mass, launch delay and the
 //                         last burn's cut-off free (elements.cpp: tests/mission/gto_test.cpp's shape);
-//   inertial_plane_table  maximum payload to an inclined circular orbit, the launch azimuth free (inclined.cpp).
+//   inertial_plane_table  maximum payload to an inclined circular orbit, the launch azimuth free (inclined.cpp);
+//   phases                (mission.steering.phases) the polynomial pitch, then the linear tangent from a named stage:
+//                         maximum payload to a circular orbit without an inclination, direct method (phased.cpp).
 // Anything else is refused by JSON path, naming this set.
 #include <algorithm>
 #include <cstdio>
@@ -28,13 +30,14 @@ namespace {
 using namespace lvtraj;
 
 const char* supported =
-    "three shapes, by mission.steering.family: polynomial_pitch (knot first_burnout) with objective maximum_payload to a "
+    "four shapes, by mission.steering.family (or phases): polynomial_pitch (knot first_burnout) with objective maximum_payload to a "
     "circular target without inclination_deg, method direct, hybrid or direct_then_polish, optionally variables.coast_s "
     "(required by hybrid and direct_then_polish), or to an elliptic target with injection at_perigee without "
     "inclination_deg, method direct without path_constraints; "
     "angle_table with objective maximum_final_mass to a keplerian target, method direct, optionally variables.launch_delay_s "
     "and variables.final_burn; inertial_plane_table with objective maximum_payload to a circular target with "
-    "inclination_deg, method direct; path_constraints with method direct";
+    "inclination_deg, method direct; phases [polynomial_pitch, linear_tangent] with objective maximum_payload to a circular "
+    "target without inclination_deg, method direct, optionally variables.coast_s; path_constraints with method direct";
 
 void require(bool ok, const std::string& path, const deck::json& value, const std::string& what) {
   if (!ok) deck::fail(path, value, what + " (lvtraj optimise supports " + supported + ")");
@@ -62,6 +65,12 @@ void require_supported(const deck::description& d) {
     require(!m.launch_delay.given && (!m.final_burn_min_fraction || hybrid), "mission.variables", deck::json::object(),
             "only payload_kg and coast_s (and final_burn with the methods hybrid and direct_then_polish)" + with);
     require(!hybrid || m.coast.given, "mission.variables.coast_s", deck::json::object(), "given with the method " + m.method);
+  } else if (family == deck::phased_family) {
+    require(m.objective == "maximum_payload", "mission.objective", m.objective, "\"maximum_payload\"" + with);
+    require(m.target.type == "circular" && !m.target.inclination, "mission.target", m.target.type,
+            "a circular target without inclination_deg" + with);
+    require(!m.launch_delay.given && !m.final_burn_min_fraction, "mission.variables", deck::json::object(),
+            "only payload_kg and coast_s" + with);
   } else if (family == "angle_table") {
     require(m.objective == "maximum_final_mass", "mission.objective", m.objective, "\"maximum_final_mass\"" + with);
     require(m.target.type == "keplerian", "mission.target.type", m.target.type, "\"keplerian\"" + with);
@@ -85,6 +94,7 @@ outcome solve(const deck::description& d, example::outputs* out, const std::stri
   const std::string& family = d.mission.steering.family;
   if (family == "angle_table") return solve_elements(d, out, stem, threads);
   if (family == "inertial_plane_table") return solve_inclined(d, out, stem, threads);
+  if (family == deck::phased_family) return solve_phased(d, out, stem, threads);
   if (d.mission.method != "direct") return solve_hybrid(d, out, stem, threads);  // hybrid, direct_then_polish
   if (!d.mission.path_limits.empty()) return solve_direct_with_path(d, out, stem);
   if (d.mission.target.type == "elliptic") return solve_direct_elliptic(d, out, stem);
@@ -100,7 +110,10 @@ std::string mission_line(const deck::description& d) {
   if (t.inclination) appendf(s, ", inclination %.3f deg", units::rad_to_deg(*t.inclination));
   if (t.type == "keplerian")
     appendf(s, ", RAAN %.3f deg, argument of perigee %.3f deg", units::rad_to_deg(t.raan), units::rad_to_deg(t.argument_of_perigee));
-  return s + ", steering " + d.mission.steering.family;
+  const auto& steering = d.mission.steering;
+  if (steering.family == deck::phased_family)
+    return s + ", steering phases: polynomial_pitch, then linear_tangent from " + deck::part_name(d.vehicle, steering.linear_tangent_stage);
+  return s + ", steering " + steering.family;
 }
 
 int optimise(const std::string& file, const std::vector<std::string>& sets, const output_request& request) {

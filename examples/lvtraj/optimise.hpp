@@ -1,6 +1,6 @@
 #pragma once
 // `lvtraj optimise DECK`, `lvtraj sweep DECK` and `lvtraj dispersions DECK` (examples/lvtraj/optimise.cpp, hybrid.cpp,
-// path.cpp, elliptic.cpp, elements.cpp, inclined.cpp, sweep.cpp, dispersions.cpp: each problem shape is its own translation unit, ~15-30 s of
+// path.cpp, elliptic.cpp, elements.cpp, inclined.cpp, phased.cpp, sweep.cpp, dispersions.cpp: each problem shape is its own translation unit, ~15-30 s of
 // compile; sweep.cpp instantiates none, it calls solve()).
 #include <cmath>
 #include <cstddef>
@@ -104,6 +104,9 @@ outcome solve_direct_with_path(const lvtraj::deck::description& d, example::outp
 outcome solve_direct_elliptic(const lvtraj::deck::description& d, example::outputs* out, const std::string& stem);
 /// A fixed payload to a keplerian target with an angle_table (elements.cpp); arguments as for solve().
 outcome solve_elements(const lvtraj::deck::description& d, example::outputs* out, const std::string& stem, int threads);
+/// Maximum payload to a circular orbit with the per-phase steering (mission.steering.phases: the polynomial pitch,
+/// then the linear tangent; phased.cpp); arguments as for solve().
+outcome solve_phased(const lvtraj::deck::description& d, example::outputs* out, const std::string& stem, int threads);
 /// Maximum payload to an inclined circular orbit with an inertial_plane_table (inclined.cpp); arguments as for solve().
 outcome solve_inclined(const lvtraj::deck::description& d, example::outputs* out, const std::string& stem, int threads);
 

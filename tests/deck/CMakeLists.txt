@@ -5,7 +5,7 @@ target_link_libraries(test_deck PRIVATE nlohmann_json::nlohmann_json)
 # The `lvtraj` command on every deck (each flies its steering's start values to the end); VLS-1's events at the paper's Table 3 parameters (reading (b): 22.5 km at
 # the 1st burnout, 498.5 km at injection, README "Which data reading"), and a bad --set refused with exit code 1.
 if(TARGET lvtraj_command)
-  foreach(deck vls1 ariane5 vls_alfa gto_demo ariane5_sso ariane5_51deg)
+  foreach(deck vls1 ariane5 vls_alfa gto_demo ariane5_sso ariane5_51deg vls1_linear_tangent)
     add_test(NAME lvtraj_fly_${deck} COMMAND lvtraj_command fly ${PROJECT_SOURCE_DIR}/examples/missions/${deck}.json)
     set_tests_properties(lvtraj_fly_${deck} PROPERTIES PASS_REGULAR_EXPRESSION "status: ok")
   endforeach()

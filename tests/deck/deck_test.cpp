@@ -133,6 +133,7 @@ json base() { return deck::read_json(deck_path("vls1.json")); }
 json ariane() { return deck::read_json(deck_path("ariane5.json")); }
 json gto() { return deck::read_json(deck_path("gto_demo.json")); }
 json inclined() { return deck::read_json(deck_path("ariane5_51deg.json")); }
+json phased() { return deck::read_json(deck_path("vls1_linear_tangent.json")); }
 
 /// Expects `d` to be refused by parse() with a message containing every one of `parts`.
 void expect_refused(const json& d, const std::vector<std::string>& parts) {
@@ -144,7 +145,7 @@ void expect_refused(const json& d, const std::vector<std::string>& parts) {
   }
 }
 
-enum class from { vls1, ariane5, gto, inclined };
+enum class from { vls1, ariane5, gto, inclined, phased };
 
 struct bad_deck {
   const char* what;
@@ -273,13 +274,71 @@ TEST(Deck, MalformedDecksAreNamedErrors) {
       {"an unknown steering family", [](json& j) { j["mission"]["steering"]["family"] = "plane_table"; },
        {"mission.steering.family = \"plane_table\": must be one of \"polynomial_pitch\", \"angle_table\", \"inertial_plane_table\""},
        from::inclined},
+      // the per-phase steering (examples/missions/vls1_linear_tangent.json)
+      {"a linear tangent from a stage beyond the last", [](json& j) { j["mission"]["steering"]["phases"][1]["from_stage"] = 4; },
+       {"mission.steering.phases[1].from_stage = 4: must be an integer in [1, 3]"}, from::phased},
+      {"a linear tangent from the first stage, by name", [](json& j) { j["mission"]["steering"]["phases"][1]["from_stage"] = "stage1"; },
+       {"mission.steering.phases[1].from_stage = \"stage1\": must be a stage after the first (the polynomial pitch flies from lift-off)"},
+       from::phased},
+      {"a linear tangent from a stage not in the vehicle", [](json& j) { j["mission"]["steering"]["phases"][1]["from_stage"] = "stage5"; },
+       {"mission.steering.phases[1].from_stage: no such stage (must be a stage's name or index: stage1 or 0, stage2 or 1"}, from::phased},
+      {"a linear tangent from a fractional stage", [](json& j) { j["mission"]["steering"]["phases"][1]["from_stage"] = 2.5; },
+       {"mission.steering.phases[1].from_stage = 2.5: must be a stage's name or index (got a number)"}, from::phased},
+      {"an unknown family inside phases", [](json& j) { j["mission"]["steering"]["phases"][1]["family"] = "bilinear_tangent"; },
+       {"mission.steering.phases[1].family = \"bilinear_tangent\": must be one of \"linear_tangent\""}, from::phased},
+      {"the phases in the other order", [](json& j) {
+         auto& p = j["mission"]["steering"]["phases"];
+         std::swap(p[0], p[1]);
+       }, {"mission.steering.phases[0].family = \"linear_tangent\": must be one of \"polynomial_pitch\""}, from::phased},
+      {"phases together with a family", [](json& j) { j["mission"]["steering"]["family"] = "polynomial_pitch"; },
+       {"mission.steering.family = \"polynomial_pitch\": must be absent with phases (each phase names its family)"}, from::phased},
+      {"three phases", [](json& j) { j["mission"]["steering"]["phases"].push_back(j["mission"]["steering"]["phases"][1]); },
+       {"mission.steering.phases", "must be an array of 2 to 2 steering phases (the supported set: [polynomial_pitch, linear_tangent]) (got 3)"},
+       from::phased},
+      {"a linear tangent without its rate", [](json& j) { j["mission"]["steering"]["phases"][1].erase("tan_pitch_rate_per_s"); },
+       {"mission.steering.phases[1].tan_pitch_rate_per_s: missing (must be an object"}, from::phased},
+      {"a linear tangent without its stage", [](json& j) { j["mission"]["steering"]["phases"][1].erase("from_stage"); },
+       {"mission.steering.phases[1].from_stage: missing (must be a stage's name or index)"}, from::phased},
+      {"a linear tangent's pitch0 at 90 deg", [](json& j) { j["mission"]["steering"]["phases"][1]["pitch0_deg"]["max"] = 90; },
+       {"mission.steering.phases[1].pitch0_deg.max = 90: must be in (-90, 90)"}, from::phased},
+      {"a polynomial pitch phase with a knot", [](json& j) { j["mission"]["steering"]["phases"][0]["knot"] = "first_burnout"; },
+       {"mission.steering.phases[0].knot: unknown key (known here: family, vertical_rise_s, beta_deg)"}, from::phased},
+      {"a vertical rise beside the phases", [](json& j) { j["mission"]["steering"]["vertical_rise_s"] = 6; },
+       {"mission.steering.vertical_rise_s: unknown key (known here: phases)"}, from::phased},
   };
   ASSERT_GE(cases.size(), 30u);
   for (const auto& c : cases) {
     SCOPED_TRACE(c.what);
-    json j = c.deck == from::ariane5 ? ariane() : c.deck == from::gto ? gto() : c.deck == from::inclined ? inclined() : base();
+    json j = c.deck == from::ariane5 ? ariane() : c.deck == from::gto ? gto() : c.deck == from::inclined ? inclined()
+           : c.deck == from::phased  ? phased() : base();
     c.change(j);
     expect_refused(j, c.message);
+  }
+}
+
+// The per-phase steering's linear tangent takes over at the named stage's first sub-phase (VLS-1: stage 1, 2, 3, the
+// coast, stage 4), by name or index; a stage that leaves the polynomial pitch one sub-phase (its knot at the first
+// burnout would be its end) is refused by its JSON path when the vehicle is built.
+TEST(Deck, PhasedSteeringStartsAtTheNamedStage) {
+  const auto d = deck::load(deck_path("vls1_linear_tangent.json"));
+  ASSERT_EQ(d.mission.steering.family, deck::phased_family);
+  EXPECT_EQ(d.mission.steering.linear_tangent_stage, 3);
+  EXPECT_DOUBLE_EQ(d.mission.steering.beta.start[1], 31.47 * units::deg);
+  EXPECT_EQ(d.mission.steering.pitch0.max, 60.0);  // degrees, the law's layout
+  const auto v = deck::make_vehicle(d.vehicle);
+  EXPECT_EQ(deck::linear_tangent_phase_of(d.mission.steering, v), 4u);
+  json j = phased();
+  j["mission"]["steering"]["phases"][1]["from_stage"] = 2;  // stage3, by index
+  EXPECT_EQ(deck::linear_tangent_phase_of(deck::parse(j).mission.steering, v), 2u);
+  j["mission"]["steering"]["phases"][1]["from_stage"] = "stage2";
+  try {
+    (void)deck::linear_tangent_phase_of(deck::parse(j).mission.steering, v);
+    ADD_FAILURE() << "accepted a linear tangent from stage2";
+  } catch (const deck::deck_error& e) {
+    EXPECT_NE(std::string(e.what()).find("mission.steering.phases[1].from_stage = 1: must be a stage that leaves the polynomial "
+                                         "pitch two sub-phases or more (it starts at sub-phase 1"),
+              std::string::npos)
+        << e.what();
   }
 }
 

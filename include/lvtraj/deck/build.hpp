@@ -108,14 +108,42 @@ struct phase_times {
   return out;
 }
 
+/// [s] the polynomial pitch's first knot t_b1 at the deck's knot (family polynomial_pitch, or a `phases` steering's
+/// first phase: the first burnout).
+/// \throws deck_error naming the vertical rise's JSON path when the rise does not end before t_b1
+[[nodiscard]] inline double pitch_knot_of(const steering_description& s, const deck_vehicle& v) {
+  const auto t = phase_times_of(v);
+  const double t_b1 = s.knot == "first_stage_end" ? t.first_stage_end : t.first_burnout;
+  const std::string path = s.family == phased_family ? "mission.steering.phases[0].vertical_rise_s" : "mission.steering.vertical_rise_s";
+  if (!(t_b1 > s.vertical_rise)) fail(path, s.vertical_rise, "< the pitch program's first knot t_b1 = " + shortest(t_b1) + " s (" + s.knot + ")");
+  return t_b1;
+}
+
+/// The sub-phase index (in flight order, from 0) at which the linear tangent of a `phases` steering takes over: the
+/// ignition of stage s.linear_tangent_stage (its first sub-phase).
+/// \throws deck_error naming mission.steering.phases[1].from_stage when it leaves the polynomial pitch fewer than two
+/// sub-phases (its knot t_b1, the first burnout, must come before its end t_bf)
+[[nodiscard]] inline std::size_t linear_tangent_phase_of(const steering_description& s, const deck_vehicle& v) {
+  std::size_t k = 0, at = 0;
+  bool found = false;
+  v.element<0>().for_each_phase([&](const auto& ph) {
+    if (!found && ph.member == s.linear_tangent_stage) {
+      at = k;
+      found = true;
+    }
+    ++k;
+  });
+  if (!found || at < 2)
+    fail("mission.steering.phases[1].from_stage", s.linear_tangent_stage,
+         "a stage that leaves the polynomial pitch two sub-phases or more (it starts at sub-phase " + std::to_string(at) +
+             "; the pitch's knot t_b1 at the first burnout must come before its end t_bf)");
+  return at;
+}
+
 /// The deck's polynomial pitch program at its start values (family polynomial_pitch): t_b1 at the deck's knot,
 /// t_bf at the end of the last sub-phase.
 [[nodiscard]] inline control::polynomial_pitch polynomial_pitch_of(const steering_description& s, const deck_vehicle& v) {
-  const auto t = phase_times_of(v);
-  const double t_b1 = s.knot == "first_stage_end" ? t.first_stage_end : t.first_burnout;
-  if (!(t_b1 > s.vertical_rise))
-    fail("mission.steering.vertical_rise_s", s.vertical_rise, "< the pitch program's first knot t_b1 = " + shortest(t_b1) + " s (" + s.knot + ")");
-  return {s.vertical_rise, t_b1, t.final, s.beta.start[0], s.beta.start[1], s.beta.start[2]};
+  return {s.vertical_rise, pitch_knot_of(s, v), phase_times_of(v).final, s.beta.start[0], s.beta.start[1], s.beta.start[2]};
 }
 
 /// The one table size every deck flies (families angle_table and inertial_plane_table, 2 to table_nodes nodes): a

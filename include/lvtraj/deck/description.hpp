@@ -88,11 +88,17 @@ struct variable_description {
   double start = 0.0, min = 0.0, max = 0.0;
 };
 
+/// The steering family of `mission.steering.phases` (a per-phase steering; docs/deck.md).
+inline constexpr const char* phased_family = "phases";
+
 struct steering_description {
-  std::string family;                 ///< polynomial_pitch, angle_table or inertial_plane_table
+  std::string family;                 ///< polynomial_pitch, angle_table, inertial_plane_table, or phased_family
   double vertical_rise = 0.0;         ///< [s]
-  std::string knot = "first_burnout"; ///< polynomial_pitch: first_burnout or first_stage_end
-  bounded beta;                       ///< polynomial_pitch: beta1..3 [rad]
+  std::string knot = "first_burnout"; ///< polynomial_pitch: first_burnout or first_stage_end (phases: first_burnout)
+  bounded beta;                       ///< polynomial_pitch (phases: the first phase's): beta1..3 [rad]
+  int linear_tangent_stage = -1;      ///< phases: the stage at whose ignition the linear tangent takes over (>= 1)
+  variable_description pitch0;        ///< phases: the linear tangent's pitch at its start [deg] (its law's layout)
+  variable_description tan_pitch_rate;  ///< phases: the rate c at which tan(pitch) decreases [1/s]
   std::vector<double> node_times;     ///< the tables' node times [s]
   bounded pitch, yaw;                 ///< the tables' node angles [deg] (inertial_plane_table without yaw_deg: 0, fixed)
   variable_description azimuth;       ///< inertial_plane_table: the plane's heading at the pad [deg], from north to east

@@ -259,7 +259,51 @@ inline variable_description parse_variable(object_reader v, const bound& range) 
   return d;
 }
 
-inline steering_description parse_steering(object_reader o) {
+/// The stage a key names (dispersions.stages, a phase's from_stage): its name, or its index ("0", "1", ...).
+inline std::size_t stage_named(const std::string& key, const vehicle_description& v, const std::string& path) {
+  std::string known;
+  for (std::size_t k = 0; k < v.stages.size(); ++k) {
+    if (v.stages[k].name == key || std::to_string(k) == key) return k;
+    known += (known.empty() ? "" : ", ") + (v.stages[k].name.empty() ? std::to_string(k) : v.stages[k].name + " or " + std::to_string(k));
+  }
+  throw deck_error(path, path + ": no such stage (must be a stage's name or index: " + known + ")");
+}
+
+/// mission.steering.phases: the paper's polynomial pitch (Eq. 24, knot at the first burnout) from lift-off, then the
+/// linear tangent (control::linear_tangent, in-plane: yaw 0) from the ignition of a later stage to injection.
+inline steering_description parse_phases(object_reader o, const vehicle_description& v) {
+  steering_description s;
+  s.family = phased_family;
+  const std::string path = o.path_of("phases");
+  const json& phases = o.array("phases", 2, 2, "steering phases (the supported set: [polynomial_pitch, linear_tangent])");
+  object_reader pitch{phases[0], path + "[0]"};
+  (void)pitch.choice("family", {"polynomial_pitch"});
+  s.vertical_rise = pitch.number("vertical_rise_s", bound::non_negative());
+  s.beta = parse_bounded_angles(pitch.object("beta_deg"), 3, 3, -180.0, 360.0);
+  pitch.finish({"family", "vertical_rise_s", "beta_deg"});
+  object_reader tangent{phases[1], path + "[1]"};
+  (void)tangent.choice("family", {"linear_tangent"});
+  const std::string from = tangent.path_of("from_stage");
+  const json& stage = tangent.get("from_stage", "a stage's name or index");
+  const int last = static_cast<int>(v.stages.size()) - 1;
+  if (stage.is_string()) s.linear_tangent_stage = static_cast<int>(stage_named(stage.get<std::string>(), v, from));
+  else if (stage.is_number_integer()) s.linear_tangent_stage = tangent.integer("from_stage", 1, std::max(1, last));
+  else fail(from, stage, "a stage's name or index (got " + type_of(stage) + ")");
+  if (s.linear_tangent_stage == 0) fail(from, stage, "a stage after the first (the polynomial pitch flies from lift-off)");
+  if (s.linear_tangent_stage > last) fail(from, stage, "the index of a stage after the first, in [1, " + std::to_string(last) + "]");
+  // the law's layout is in degrees (control::linear_tangent::from_parameters); its pitch is tan-defined only inside (-90, 90)
+  s.pitch0 = parse_variable(tangent.object("pitch0_deg"), {-90.0, 90.0, true, true});
+  s.tan_pitch_rate = parse_variable(tangent.object("tan_pitch_rate_per_s"), bound::any());
+  tangent.finish({"family", "from_stage", "pitch0_deg", "tan_pitch_rate_per_s"});
+  o.finish({"phases"});
+  return s;
+}
+
+inline steering_description parse_steering(object_reader o, const vehicle_description& v) {
+  if (o.has("phases")) {
+    if (o.has("family")) fail(o.path_of("family"), o.get("family", ""), "absent with phases (each phase names its family)");
+    return parse_phases(o, v);
+  }
   steering_description s;
   s.family = o.choice("family", {"polynomial_pitch", "angle_table", "inertial_plane_table"});
   s.vertical_rise = o.number("vertical_rise_s", bound::non_negative());
@@ -351,7 +395,7 @@ inline mission_description parse_mission(object_reader o, const vehicle_descript
       fail(o.path_of("variables.coast_s"), json::object(),
            "absent, or the vehicle needs exactly one coast (it has " + std::to_string(coasts) + "; vehicle.free_coast_stage names one)");
   }
-  m.steering = parse_steering(o.object("steering"));
+  m.steering = parse_steering(o.object("steering"), v);
   if (o.has("path_constraints")) {
     auto p = o.object("path_constraints");
     using q = simulate::path_quantity;
@@ -391,16 +435,6 @@ inline dispersion::distribution parse_distribution(object_reader o, const bound&
 inline const bound relative_value{-1.0, 1.0, true, true}, relative_spread{0.0, 1.0, false, true};
 /// A time error [s]: within a minute.
 inline const bound time_value = bound::closed(-60.0, 60.0), time_spread = bound::closed(0.0, 60.0);
-
-/// The stage a key of dispersions.stages names: its name, or its index ("0", "1", ...).
-inline std::size_t stage_named(const std::string& key, const vehicle_description& v, const std::string& path) {
-  std::string known;
-  for (std::size_t k = 0; k < v.stages.size(); ++k) {
-    if (v.stages[k].name == key || std::to_string(k) == key) return k;
-    known += (known.empty() ? "" : ", ") + (v.stages[k].name.empty() ? std::to_string(k) : v.stages[k].name + " or " + std::to_string(k));
-  }
-  throw deck_error(path, path + ": no such stage (must be a stage's name or index: " + known + ")");
-}
 
 inline dispersion_description parse_dispersions(object_reader o, const vehicle_description& v) {
   dispersion_description d;

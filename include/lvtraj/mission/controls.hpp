@@ -3,9 +3,11 @@
 /// mission/concepts.hpp). Vehicle parts change the vehicle flown (payload, a coast, the final burn's cut-off);
 /// exactly one steering part turns its slice into the steering law. `controls<Parts...>` lays the parts out in
 /// the order given (x = [part 0's variables, part 1's, ...]).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <span>
@@ -15,6 +17,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "lvtraj/control/by_phase.hpp"
 #include "lvtraj/control/costate_free.hpp"
 #include "lvtraj/control/polynomial_pitch.hpp"
 #include "lvtraj/mission/concepts.hpp"
@@ -90,14 +93,17 @@ enum class pitch_knot {
 };
 
 /// The paper's pitch program (Eq. 24, control::polynomial_pitch) with free beta1, beta2, beta3 [rad]; the vertical
-/// rise is fixed, t_b1 is at the chosen knot and t_bf at the end of the last sub-phase of the configured vehicle.
+/// rise is fixed, t_b1 is at the chosen knot and t_bf at the end of the program's last sub-phase (`phases`: by
+/// default every sub-phase of the configured vehicle; under phased_program, those before the next law's segment).
 struct polynomial_pitch_program {
   using steering_type = control::polynomial_pitch;
   static constexpr int size = 3;
+  static constexpr std::size_t every_phase = std::numeric_limits<std::size_t>::max();
   double vertical_rise = 0.0;  ///< [s] t_v
   pitch_knot knot = pitch_knot::first_burnout;
   std::array<double, 3> min{0.0, 0.0, -std::numbers::pi / 2};  ///< beta1 (initial rate), beta2 (pitch at t_b1), beta3
   std::array<double, 3> max{std::numbers::pi, std::numbers::pi / 2, std::numbers::pi / 2};
+  std::size_t phases = every_phase;  ///< the sub-phases the program flies: t_bf is the end of the last of them
 
   template <class V> [[nodiscard]] std::array<double, 3> lower(const V&) const { return min; }
   template <class V> [[nodiscard]] std::array<double, 3> upper(const V&) const { return max; }
@@ -120,7 +126,8 @@ struct polynomial_pitch_program {
     std::size_t k = 0;
     boost::hana::for_each(v.elements, [&](const auto& el) {
       el.for_each_phase([&](const auto& ph) {
-        t += duration(ph, k++);
+        if (k < phases) t += duration(ph, k);
+        ++k;
         if (!knot_found && knot == pitch_knot::first_burnout) {
           t_b1 = t;
           knot_found = true;
@@ -206,6 +213,47 @@ template <class Law, class Make>
                                                       const std::array<double, Law::parameter_count>& typical) {
   return {std::move(make), min, max, typical};
 }
+
+/// Two steering parts chained over the flight's sub-phases (control::by_phase): First flies from lift-off, Second
+/// from sub-phase `second_from` on (its law's time starts there). x = [First's variables, Second's]. A First that
+/// spans sub-phases (polynomial_pitch_program: its `phases`) is told that its segment ends where Second's starts,
+/// so the polynomial pitch's t_bf is Second's start (for VLS-1 with the linear tangent in its last stage: the end
+/// of the coast before it, which a free coast moves, as it moves the paper's t_bf).
+template <class First, class Second>
+  requires(steering_part<First> && steering_part<Second>)
+struct phased_program {
+  using steering_type = control::by_phase<typename First::steering_type, typename Second::steering_type>;
+  static constexpr int size = First::size + Second::size;
+  First first;
+  Second second;
+  std::size_t second_from = 1;  ///< the first sub-phase of Second's segment (> 0)
+
+  /// \throws lvtraj::invalid_input when second_from is 0 (First would fly no sub-phase)
+  phased_program(First a, Second b, std::size_t from) : first(std::move(a)), second(std::move(b)), second_from(from) {
+    if (from == 0) throw invalid_input("phased_program.second_from", 0.0, "> 0 (the first law flies from lift-off)");
+    if constexpr (requires { first.phases; }) first.phases = from;
+  }
+
+  template <class V> [[nodiscard]] std::array<double, size> lower(const V& v) const { return joined(first.lower(v), second.lower(v)); }
+  template <class V> [[nodiscard]] std::array<double, size> upper(const V& v) const { return joined(first.upper(v), second.upper(v)); }
+  template <class V> [[nodiscard]] std::array<double, size> scale(const V& v) const { return joined(first.scale(v), second.scale(v)); }
+  [[nodiscard]] std::string name(int k) const {
+    return k < First::size ? std::string(first.name(k)) : std::string(second.name(k - First::size));
+  }
+  template <class V>
+  [[nodiscard]] steering_type law(const double* x, const V& v, const std::optional<simulate::initial_condition>& start) const {
+    return control::make_by_phase({0, second_from}, first.law(x, v, start), second.law(x + First::size, v, start));
+  }
+
+ private:
+  [[nodiscard]] static std::array<double, size> joined(const std::array<double, First::size>& a,
+                                                       const std::array<double, Second::size>& b) {
+    std::array<double, size> out{};
+    std::copy(a.begin(), a.end(), out.begin());
+    std::copy(b.begin(), b.end(), out.begin() + First::size);
+    return out;
+  }
+};
 
 /// A decision vector made of Parts, laid out in order; exactly one of them is a steering part.
 template <class... Parts>
