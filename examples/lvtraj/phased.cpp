@@ -4,7 +4,8 @@
 // 2.7, the vacuum optimum over a flat Earth) from a named stage's ignition to injection, by the direct method in the
 // 1st formulation, with or without the vehicle's one free coast and with the deck's path limits (path_limits.hpp:
 // four slots, +inf where the deck gives none). x = [payload (kg), (coast (s),) beta1..3 (rad), pitch0 (deg), c (1/s),
-// yaw0 and its rate (held at 0)]. Its own translation unit: two problem instantiations.
+// yaw0 and its rate (held at 0)]. Its own translation unit: two problem instantiations, 31 CPU-s of compile (measured
+// with /usr/bin/time on its make target, Release).
 #include <string>
 #include <type_traits>
 

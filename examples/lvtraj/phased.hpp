@@ -19,7 +19,8 @@ using linear_tangent_maker = lvtraj::control::linear_tangent (*)(std::span<const
 using linear_tangent_program = lvtraj::mission::law_program<lvtraj::control::linear_tangent, linear_tangent_maker>;
 using phased_steering = lvtraj::mission::phased_program<lvtraj::mission::polynomial_pitch_program, linear_tangent_program>;
 
-/// The deck's steering part: its bounds, the linear tangent from the named stage's ignition (deck::linear_tangent_phase_of).
+/// The deck's steering part: its bounds, the linear tangent from the named stage's ignition (deck::linear_tangent_phase_of),
+/// the pitch's t_bf at that ignition (or, with last_knot "final_burnout", at the final burnout).
 /// \throws deck::deck_error for a vertical rise not before the first burnout or a stage that leaves the pitch one sub-phase
 inline phased_steering phased_steering_of(const lvtraj::deck::description& d, const lvtraj::deck::deck_vehicle& v) {
   const auto& s = d.mission.steering;
@@ -34,7 +35,10 @@ inline phased_steering phased_steering_of(const lvtraj::deck::description& d, co
                                        {s.pitch0.min, s.tan_pitch_rate.min, 0.0, 0.0},
                                        {s.pitch0.max, s.tan_pitch_rate.max, 0.0, 0.0},
                                        {10.0, 1e-3, 1.0, 1.0}};
-  return {pitch, tangent, lvtraj::deck::linear_tangent_phase_of(s, v)};
+  phased_steering p{pitch, tangent, lvtraj::deck::linear_tangent_phase_of(s, v)};
+  // last_knot "final_burnout": the paper's t_bf, at the end of the flight (the hybrid method's lower flight), instead
+  if (s.last_knot == "final_burnout") p.first.phases = lvtraj::mission::polynomial_pitch_program::every_phase;
+  return p;
 }
 
 /// The deck's start values in the part's layout: beta1..3 [rad], pitch0 [deg], c [1/s], yaw0 and its rate (0).

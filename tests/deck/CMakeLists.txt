@@ -121,6 +121,38 @@ injected_orbit.inclination_deg:5.99:6.01;injected_orbit.raan_deg:199.99:200.01;i
 injected_orbit.apogee_altitude_km:799.99:800.01;injected_orbit.inclination_deg:98.593:98.613")
   lvtraj_optimise_figures(ariane5_51deg "payload_kg:16075.05:16077.05;injected_orbit.perigee_altitude_km:259.99:260.01;\
 injected_orbit.apogee_altitude_km:259.99:260.01;injected_orbit.inclination_deg:51.59:51.61")
+  # A steering per phase (examples/lvtraj/phased.cpp): VLS-1's deck with the paper's polynomial pitch up to the end of
+  # the coast and the linear tangent law in stage 4 (examples/missions/vls1_linear_tangent.json). Measured 271.79 kg,
+  # coast 314.12 s, 26 iterations. Physics: at least the polynomial pitch's 271.55 kg (the vacuum law in the last
+  # burn, the lower pitch re-optimised with it). It is 0.10 kg above the hybrid method's 271.69 kg, which is no bound
+  # here: the hybrid method holds the direct optimum's lower flight (beta 74.22, 36.72, 52.46 deg up to the coast) and
+  # optimises only the vacuum part; this problem re-shapes the lower pitch too (beta 72.80, 35.78, 35.62 deg, a coast
+  # 10 s shorter). Given the hybrid method's lower flight (the next test) the linear tangent stays below the
+  # costate-free law. Tolerances: 0.1 kg above the measured figure, ten times the solver's payload noise (as the
+  # elliptic target's below); 10 m of the circle (the residuals' constraint tolerance).
+  lvtraj_optimise_figures(vls1_linear_tangent "payload_kg:271.55:271.89;injected_orbit.perigee_altitude_km:499.99:500.01;\
+injected_orbit.apogee_altitude_km:499.99:500.01")
+  # The hybrid method's lower flight: the pitch's t_bf at the final burnout (last_knot) and beta1..3 held at the
+  # direct optimum (vls1.json: 74.2207, 36.7167, 52.4596 deg, the printed digits of the JSON summary: 5e-5 deg moves
+  # the payload by far less than its noise), so only the coast and the linear tangent are free, as the hybrid method
+  # frees the coast and the costate-free law (its t_bf moves with the coast, by -4.6 s at the optimum: the same lower
+  # flight to that). Measured 271.67 kg: between the polynomial pitch's 271.55 kg and the costate-free optimum's
+  # 271.69 kg (the linear tangent is the flat-Earth optimum, the costate-free law the round Earth's); upper bound
+  # 271.69 + 0.01 kg, the solver's payload noise (mission/solve.hpp).
+  set(_hybrid_lower mission.steering.phases[0].last_knot=final_burnout)
+  foreach(bound start min max)
+    list(APPEND _hybrid_lower mission.steering.phases[0].beta_deg.${bound}=[74.2207,36.7167,52.4596])
+  endforeach()
+  add_test(NAME lvtraj_optimise_vls1_linear_tangent_hybrid_lower COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
+           -DDECK=${_missions}/vls1_linear_tangent.json -DOUT=${_out}/vls1_linear_tangent_hybrid_lower "-DSET=${_hybrid_lower}"
+           "-DCHECKS=payload_kg:271.55:271.70;injected_orbit.perigee_altitude_km:499.99:500.01" -P ${_figures})
+  set_tests_properties(lvtraj_optimise_vls1_linear_tangent_hybrid_lower PROPERTIES TIMEOUT 600)
+  # ... and `sweep` solves it at every point: over stage 4's propellant, 267.31, 271.79 (the deck's 820 kg: the figure
+  # above, to its printed digits) and 276.15 kg
+  add_test(NAME lvtraj_sweep_vls1_linear_tangent COMMAND lvtraj_command sweep ${_missions}/vls1_linear_tangent.json
+           --out ${_out}/sweep_linear_tangent --no-plots --vary stage4.propellant_kg=800:840:3)
+  set_tests_properties(lvtraj_sweep_vls1_linear_tangent PROPERTIES PASS_REGULAR_EXPRESSION
+    "820 +271\\.79 +converged.*3 point\\(s\\) in")
   # An elliptic target on the direct method's shape (examples/lvtraj/elliptic.cpp): VLS-1's deck to 300 x 800 km,
   # injected at perigee. Measured 307.15 kg (35.6 kg more than the 500 km circle: a lower injection, the apogee raised
   # by the injection speed), 15 iterations, as issue 9 measured it with the type-list vehicle (307.15 kg). Tolerances
@@ -170,7 +202,7 @@ injected_orbit.perigee_altitude_km:499.99:500.01;injected_orbit.apogee_altitude_
 path_constraints.dynamic_pressure_Pa.multiplier:1:100000;injected_orbit.inclination_deg:51.59:51.61" -P ${_figures})
   set_tests_properties(lvtraj_optimise_ariane5_51deg_max_q PROPERTIES TIMEOUT 600)
   # The new shapes' limits, refused by JSON path before any flight or output (the deck itself parses).
-  set(_supports "\\(lvtraj optimise supports three shapes")
+  set(_supports "\\(lvtraj optimise supports four shapes")
   function(lvtraj_optimise_refused name deck assignment expected)
     add_test(NAME lvtraj_optimise_${name} COMMAND lvtraj_command optimise ${_missions}/${deck}.json --out ${_out}/unsupported
              "--set=${assignment}")
@@ -190,6 +222,10 @@ path_constraints.dynamic_pressure_Pa.multiplier:1:100000;injected_orbit.inclinat
     "mission.path_constraints = {}: must be absent with method hybrid ${_supports}")
   lvtraj_optimise_refused(polynomial_inclined vls1 mission.target.inclination_deg=30
     "mission.target = \"circular\": must be a circular target, or an elliptic one injected at_perigee, without inclination_deg with steering polynomial_pitch")
+  lvtraj_optimise_refused(phases_hybrid vls1_linear_tangent mission.solver.method=hybrid
+    "mission.solver.method = \"hybrid\": must be \"direct\" with steering phases ${_supports}")
+  lvtraj_optimise_refused(phases_inclined vls1_linear_tangent mission.target.inclination_deg=30
+    "mission.target = \"circular\": must be a circular target without inclination_deg with steering phases ${_supports}")
   add_test(NAME lvtraj_optimise_table_writes_nothing COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
            -DDECK=${_missions}/gto_demo.json -DOUT=${_out}/table_bad -DMODE=bad -DSET=mission.solver.method=hybrid -P ${_check})
 endif()

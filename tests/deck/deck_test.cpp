@@ -302,7 +302,9 @@ TEST(Deck, MalformedDecksAreNamedErrors) {
       {"a linear tangent's pitch0 at 90 deg", [](json& j) { j["mission"]["steering"]["phases"][1]["pitch0_deg"]["max"] = 90; },
        {"mission.steering.phases[1].pitch0_deg.max = 90: must be in (-90, 90)"}, from::phased},
       {"a polynomial pitch phase with a knot", [](json& j) { j["mission"]["steering"]["phases"][0]["knot"] = "first_burnout"; },
-       {"mission.steering.phases[0].knot: unknown key (known here: family, vertical_rise_s, beta_deg)"}, from::phased},
+       {"mission.steering.phases[0].knot: unknown key (known here: family, vertical_rise_s, last_knot, beta_deg)"}, from::phased},
+      {"an unknown last knot", [](json& j) { j["mission"]["steering"]["phases"][0]["last_knot"] = "injection"; },
+       {"mission.steering.phases[0].last_knot = \"injection\": must be one of \"segment_end\", \"final_burnout\""}, from::phased},
       {"a vertical rise beside the phases", [](json& j) { j["mission"]["steering"]["vertical_rise_s"] = 6; },
        {"mission.steering.vertical_rise_s: unknown key (known here: phases)"}, from::phased},
   };
@@ -325,6 +327,7 @@ TEST(Deck, PhasedSteeringStartsAtTheNamedStage) {
   EXPECT_EQ(d.mission.steering.linear_tangent_stage, 3);
   EXPECT_DOUBLE_EQ(d.mission.steering.beta.start[1], 31.47 * units::deg);
   EXPECT_EQ(d.mission.steering.pitch0.max, 60.0);  // degrees, the law's layout
+  EXPECT_EQ(d.mission.steering.last_knot, "segment_end");  // the default
   const auto v = deck::make_vehicle(d.vehicle);
   EXPECT_EQ(deck::linear_tangent_phase_of(d.mission.steering, v), 4u);
   json j = phased();

@@ -1,5 +1,5 @@
 # `lvtraj optimise` on a deck gives its figures (run by ctest with cmake -P; tests/deck/CMakeLists.txt).
-#   -DLVTRAJ=<the lvtraj executable> -DDECK=<deck> -DOUT=<a fresh output directory> [-DSET=key=value]
+#   -DLVTRAJ=<the lvtraj executable> -DDECK=<deck> -DOUT=<a fresh output directory> [-DSET=key=value[;key=value...]]
 #   -DCHECKS=<key>:<low>:<high>;...   each a JSON path in DECK_optimise.json (dots between levels) whose number must
 #                                      lie in [low, high]
 # Also: exit 0, the optimiser converged (or stalled at the noise floor: at_optimum, exit 0).
@@ -8,9 +8,9 @@ if(NOT CHECKS)
 endif()
 file(REMOVE_RECURSE ${OUT})
 set(_args optimise ${DECK} --out ${OUT} --no-plots)
-if(DEFINED SET)
-  list(APPEND _args --set ${SET})
-endif()
+foreach(s IN LISTS SET)
+  list(APPEND _args --set ${s})
+endforeach()
 execute_process(COMMAND ${LVTRAJ} ${_args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "${out}")
 if(NOT rc EQUAL 0)

@@ -96,6 +96,7 @@ struct steering_description {
   double vertical_rise = 0.0;         ///< [s]
   std::string knot = "first_burnout"; ///< polynomial_pitch: first_burnout or first_stage_end (phases: first_burnout)
   bounded beta;                       ///< polynomial_pitch (phases: the first phase's): beta1..3 [rad]
+  std::string last_knot = "segment_end";  ///< phases: the pitch's t_bf at its segment's end or at the final burnout
   int linear_tangent_stage = -1;      ///< phases: the stage at whose ignition the linear tangent takes over (>= 1)
   variable_description pitch0;        ///< phases: the linear tangent's pitch at its start [deg] (its law's layout)
   variable_description tan_pitch_rate;  ///< phases: the rate c at which tan(pitch) decreases [1/s]

@@ -279,8 +279,9 @@ inline steering_description parse_phases(object_reader o, const vehicle_descript
   object_reader pitch{phases[0], path + "[0]"};
   (void)pitch.choice("family", {"polynomial_pitch"});
   s.vertical_rise = pitch.number("vertical_rise_s", bound::non_negative());
+  s.last_knot = pitch.choice_or("last_knot", {"segment_end", "final_burnout"}, "segment_end");
   s.beta = parse_bounded_angles(pitch.object("beta_deg"), 3, 3, -180.0, 360.0);
-  pitch.finish({"family", "vertical_rise_s", "beta_deg"});
+  pitch.finish({"family", "vertical_rise_s", "last_knot", "beta_deg"});
   object_reader tangent{phases[1], path + "[1]"};
   (void)tangent.choice("family", {"linear_tangent"});
   const std::string from = tangent.path_of("from_stage");
