@@ -147,6 +147,14 @@ injected_orbit.apogee_altitude_km:499.99:500.01")
            -DDECK=${_missions}/vls1_linear_tangent.json -DOUT=${_out}/vls1_linear_tangent_hybrid_lower "-DSET=${_hybrid_lower}"
            "-DCHECKS=payload_kg:271.55:271.70;injected_orbit.perigee_altitude_km:499.99:500.01" -P ${_figures})
   set_tests_properties(lvtraj_optimise_vls1_linear_tangent_hybrid_lower PROPERTIES TIMEOUT 600)
+  # With q <= 66 kPa (as vls1_max_q below: the shape carries the four path slots): measured 267.50 kg, 0.60 kg more
+  # than the polynomial pitch's 266.90 kg under the same limit, the peak on it; tolerances as vls1_max_q's.
+  add_test(NAME lvtraj_optimise_vls1_linear_tangent_max_q COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
+           -DDECK=${_missions}/vls1_linear_tangent.json -DOUT=${_out}/vls1_linear_tangent_max_q
+           "-DSET=mission.path_constraints={\"dynamic_pressure_Pa\": 66000}"
+           "-DCHECKS=payload_kg:267.40:267.60;path_constraints.dynamic_pressure_Pa.peak:65934:66000.066;\
+path_constraints.dynamic_pressure_Pa.multiplier:1:10000;injected_orbit.perigee_altitude_km:499.99:500.01" -P ${_figures})
+  set_tests_properties(lvtraj_optimise_vls1_linear_tangent_max_q PROPERTIES TIMEOUT 600)
   # ... and `sweep` solves it at every point: over stage 4's propellant, 267.31, 271.79 (the deck's 820 kg: the figure
   # above, to its printed digits) and 276.15 kg
   add_test(NAME lvtraj_sweep_vls1_linear_tangent COMMAND lvtraj_command sweep ${_missions}/vls1_linear_tangent.json
