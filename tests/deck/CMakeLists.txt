@@ -109,10 +109,14 @@ endif()
 if(TARGET lvtraj_command)
   set(_figures ${CMAKE_CURRENT_SOURCE_DIR}/optimise_figures.cmake)
   # (cmake reads -D only before -P: the checks were once passed after it and silently ignored)
+  # lvtraj_optimise_<name>: the deck with the --set assignments (a list; "" for none) gives the figures `checks`
+  function(lvtraj_optimise_figures_with name deck assignments checks)
+    add_test(NAME lvtraj_optimise_${name} COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
+             -DDECK=${_missions}/${deck}.json -DOUT=${_out}/${name} "-DSET=${assignments}" "-DCHECKS=${checks}" -P ${_figures})
+    set_tests_properties(lvtraj_optimise_${name} PROPERTIES TIMEOUT 600)
+  endfunction()
   function(lvtraj_optimise_figures deck checks)
-    add_test(NAME lvtraj_optimise_${deck} COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-             -DDECK=${_missions}/${deck}.json -DOUT=${_out}/${deck} "-DCHECKS=${checks}" -P ${_figures})
-    set_tests_properties(lvtraj_optimise_${deck} PROPERTIES TIMEOUT 600)
+    lvtraj_optimise_figures_with(${deck} ${deck} "" "${checks}")
   endfunction()
   lvtraj_optimise_figures(gto_demo "final_mass_kg:6789.44:6791.44;margin_kg:1289.44:1291.44;\
 injected_orbit.perigee_altitude_km:249.99:250.01;injected_orbit.apogee_altitude_km:35785:35787;\
@@ -143,18 +147,13 @@ injected_orbit.apogee_altitude_km:499.99:500.01")
   foreach(bound start min max)
     list(APPEND _hybrid_lower mission.steering.phases[0].beta_deg.${bound}=[74.2207,36.7167,52.4596])
   endforeach()
-  add_test(NAME lvtraj_optimise_vls1_linear_tangent_hybrid_lower COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-           -DDECK=${_missions}/vls1_linear_tangent.json -DOUT=${_out}/vls1_linear_tangent_hybrid_lower "-DSET=${_hybrid_lower}"
-           "-DCHECKS=payload_kg:271.55:271.70;injected_orbit.perigee_altitude_km:499.99:500.01" -P ${_figures})
-  set_tests_properties(lvtraj_optimise_vls1_linear_tangent_hybrid_lower PROPERTIES TIMEOUT 600)
+  lvtraj_optimise_figures_with(vls1_linear_tangent_hybrid_lower vls1_linear_tangent "${_hybrid_lower}"
+    "payload_kg:271.55:271.70;injected_orbit.perigee_altitude_km:499.99:500.01")
   # With q <= 66 kPa (as vls1_max_q below: the shape carries the four path slots): measured 267.50 kg, 0.60 kg more
   # than the polynomial pitch's 266.90 kg under the same limit, the peak on it; tolerances as vls1_max_q's.
-  add_test(NAME lvtraj_optimise_vls1_linear_tangent_max_q COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-           -DDECK=${_missions}/vls1_linear_tangent.json -DOUT=${_out}/vls1_linear_tangent_max_q
-           "-DSET=mission.path_constraints={\"dynamic_pressure_Pa\": 66000}"
-           "-DCHECKS=payload_kg:267.40:267.60;path_constraints.dynamic_pressure_Pa.peak:65934:66000.066;\
-path_constraints.dynamic_pressure_Pa.multiplier:1:10000;injected_orbit.perigee_altitude_km:499.99:500.01" -P ${_figures})
-  set_tests_properties(lvtraj_optimise_vls1_linear_tangent_max_q PROPERTIES TIMEOUT 600)
+  lvtraj_optimise_figures_with(vls1_linear_tangent_max_q vls1_linear_tangent "mission.path_constraints={\"dynamic_pressure_Pa\": 66000}"
+    "payload_kg:267.40:267.60;path_constraints.dynamic_pressure_Pa.peak:65934:66000.066;\
+path_constraints.dynamic_pressure_Pa.multiplier:1:10000;injected_orbit.perigee_altitude_km:499.99:500.01")
   # ... and `sweep` solves it at every point: over stage 4's propellant, 267.31, 271.79 (the deck's 820 kg: the figure
   # above, to its printed digits) and 276.15 kg
   add_test(NAME lvtraj_sweep_vls1_linear_tangent COMMAND lvtraj_command sweep ${_missions}/vls1_linear_tangent.json
@@ -166,12 +165,9 @@ path_constraints.dynamic_pressure_Pa.multiplier:1:10000;injected_orbit.perigee_a
   # by the injection speed), 15 iterations, as issue 9 measured it with the type-list vehicle (307.15 kg). Tolerances
   # as for the path constraints below (0.1 kg: ten times the payload noise); 10 m of perigee and apogee: the
   # residuals' constraint tolerance (1e-5 of 1 km / 10 m/s; 1e-4 m/s of speed at perigee is ~0.4 m of apogee).
-  add_test(NAME lvtraj_optimise_vls1_elliptic COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-           -DDECK=${_missions}/vls1.json -DOUT=${_out}/vls1_elliptic
-           "-DSET=mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}"
-           "-DCHECKS=payload_kg:307.05:307.25;injected_orbit.perigee_altitude_km:299.99:300.01;\
-injected_orbit.apogee_altitude_km:799.99:800.01" -P ${_figures})
-  set_tests_properties(lvtraj_optimise_vls1_elliptic PROPERTIES TIMEOUT 600)
+  lvtraj_optimise_figures_with(vls1_elliptic vls1 "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}"
+    "payload_kg:307.05:307.25;injected_orbit.perigee_altitude_km:299.99:300.01;\
+injected_orbit.apogee_altitude_km:799.99:800.01")
   add_test(NAME lvtraj_optimise_elliptic_hybrid COMMAND lvtraj_command optimise ${_missions}/vls_alfa.json --out ${_out}/unsupported
            --set "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}")
   set_tests_properties(lvtraj_optimise_elliptic_hybrid PROPERTIES PASS_REGULAR_EXPRESSION
@@ -191,24 +187,18 @@ injected_orbit.apogee_altitude_km:799.99:800.01" -P ${_figures})
   # heat flux inactive (multiplier 0). Tolerances: 0.1 kg is ten times the solver's payload noise (mission/solve.hpp)
   # and far below the limit's cost; the peak must sit on the limit (within 0.1 %: active) and hold it to 1e-6 (the
   # inequality tolerance is 1e-8 of the limit).
-  add_test(NAME lvtraj_optimise_vls1_max_q COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-           -DDECK=${_missions}/vls1.json -DOUT=${_out}/vls1_max_q
-           "-DSET=mission.path_constraints={\"dynamic_pressure_Pa\": 66000, \"heat_flux_W_m2\": 1e9}"
-           "-DCHECKS=payload_kg:266.80:267.00;path_constraints.dynamic_pressure_Pa.peak:65934:66000.066;\
+  lvtraj_optimise_figures_with(vls1_max_q vls1 "mission.path_constraints={\"dynamic_pressure_Pa\": 66000, \"heat_flux_W_m2\": 1e9}"
+    "payload_kg:266.80:267.00;path_constraints.dynamic_pressure_Pa.peak:65934:66000.066;\
 path_constraints.dynamic_pressure_Pa.multiplier:1:10000;path_constraints.heat_flux_W_m2.multiplier:0:0;\
-injected_orbit.perigee_altitude_km:499.99:500.01;injected_orbit.apogee_altitude_km:499.99:500.01" -P ${_figures})
-  set_tests_properties(lvtraj_optimise_vls1_max_q PROPERTIES TIMEOUT 600)
+injected_orbit.perigee_altitude_km:499.99:500.01;injected_orbit.apogee_altitude_km:499.99:500.01")
   # The same on a table shape (its problem always carries the four slots; unlimited, the flights track no peaks; the
   # solver then sees four inequalities at -1, and the three figures above, their iterations and evaluations were
   # measured unchanged): Ariane 5 to 260 km, 51.6 deg with q <= 30 kPa (86 % of its free 34.97 kPa).
   # Measured 15979.31 kg, 96.74 kg less, multiplier 1360 kg; tolerances as above (1 kg: the table decks' noise,
   # above).
-  add_test(NAME lvtraj_optimise_ariane5_51deg_max_q COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-           -DDECK=${_missions}/ariane5_51deg.json -DOUT=${_out}/ariane5_51deg_max_q
-           "-DSET=mission.path_constraints={\"dynamic_pressure_Pa\": 30000}"
-           "-DCHECKS=payload_kg:15978.31:15980.31;path_constraints.dynamic_pressure_Pa.peak:29970:30000.03;\
-path_constraints.dynamic_pressure_Pa.multiplier:1:100000;injected_orbit.inclination_deg:51.59:51.61" -P ${_figures})
-  set_tests_properties(lvtraj_optimise_ariane5_51deg_max_q PROPERTIES TIMEOUT 600)
+  lvtraj_optimise_figures_with(ariane5_51deg_max_q ariane5_51deg "mission.path_constraints={\"dynamic_pressure_Pa\": 30000}"
+    "payload_kg:15978.31:15980.31;path_constraints.dynamic_pressure_Pa.peak:29970:30000.03;\
+path_constraints.dynamic_pressure_Pa.multiplier:1:100000;injected_orbit.inclination_deg:51.59:51.61")
   # The new shapes' limits, refused by JSON path before any flight or output (the deck itself parses).
   set(_supports "\\(lvtraj optimise supports four shapes")
   function(lvtraj_optimise_refused name deck assignment expected)
