@@ -83,6 +83,13 @@ void require_supported(const deck::description& d) {
     require(!m.coast.given && !m.launch_delay.given && !m.final_burn_min_fraction, "mission.variables", deck::json::object(),
             "only payload_kg" + with);
   }
+  if (polynomial || family == deck::phased_family) {
+    // the pitch's knot after the vertical rise and (phases) the linear tangent's sub-phase, on the deck's vehicle:
+    // named by their JSON paths before any output, not by the kernel during the solve
+    const auto v = deck::make_vehicle(d.vehicle);
+    (void)deck::pitch_knot_of(m.steering, v);
+    if (!polynomial) (void)deck::linear_tangent_phase_of(m.steering, v);
+  }
 }
 
 figure_name figure_of(const deck::description& d) {

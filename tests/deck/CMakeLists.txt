@@ -224,6 +224,17 @@ path_constraints.dynamic_pressure_Pa.multiplier:1:100000;injected_orbit.inclinat
     "mission.solver.method = \"hybrid\": must be \"direct\" with steering phases ${_supports}")
   lvtraj_optimise_refused(phases_inclined vls1_linear_tangent mission.target.inclination_deg=30
     "mission.target = \"circular\": must be a circular target without inclination_deg with steering phases ${_supports}")
+  # checked on the deck's vehicle before any output: the pitch's knot after the vertical rise, and a linear tangent
+  # that would leave the polynomial pitch one sub-phase (VLS-1's stage2)
+  lvtraj_optimise_refused(phases_one_sub_phase vls1_linear_tangent "mission.steering.phases[1].from_stage=stage2"
+    "mission.steering.phases\\[1\\].from_stage = 1: must be a stage that leaves the polynomial pitch two sub-phases or more")
+  lvtraj_optimise_refused(phases_vertical_rise vls1_linear_tangent "mission.steering.phases[0].vertical_rise_s=70"
+    "mission.steering.phases\\[0\\].vertical_rise_s = 70.0: must be < the pitch program's first knot t_b1 = 62.8")
+  lvtraj_optimise_refused(polynomial_vertical_rise vls1 "mission.steering.vertical_rise_s=70"
+    "mission.steering.vertical_rise_s = 70.0: must be < the pitch program's first knot t_b1 = 62.8")
+  add_test(NAME lvtraj_optimise_phases_writes_nothing COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
+           -DDECK=${_missions}/vls1_linear_tangent.json -DOUT=${_out}/phases_bad -DMODE=bad
+           -DSET=mission.steering.phases[1].from_stage=stage2 -P ${_check})
   add_test(NAME lvtraj_optimise_table_writes_nothing COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
            -DDECK=${_missions}/gto_demo.json -DOUT=${_out}/table_bad -DMODE=bad -DSET=mission.solver.method=hybrid -P ${_check})
 endif()
