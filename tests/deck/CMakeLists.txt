@@ -5,7 +5,7 @@ target_link_libraries(test_deck PRIVATE nlohmann_json::nlohmann_json)
 # The `lvtraj` command on every deck (each flies its steering's start values to the end); VLS-1's events at the paper's Table 3 parameters (reading (b): 22.5 km at
 # the 1st burnout, 498.5 km at injection, README "Which data reading"), and a bad --set refused with exit code 1.
 if(TARGET lvtraj_command)
-  foreach(deck vls1 ariane5 vls_alfa gto_demo ariane5_sso ariane5_51deg)
+  foreach(deck vls1 ariane5 vls_alfa gto_demo ariane5_sso ariane5_51deg vls1_linear_tangent)
     add_test(NAME lvtraj_fly_${deck} COMMAND lvtraj_command fly ${PROJECT_SOURCE_DIR}/examples/missions/${deck}.json)
     set_tests_properties(lvtraj_fly_${deck} PROPERTIES PASS_REGULAR_EXPRESSION "status: ok")
   endforeach()
@@ -117,10 +117,14 @@ endif()
 if(TARGET lvtraj_command)
   set(_figures ${CMAKE_CURRENT_SOURCE_DIR}/optimise_figures.cmake)
   # (cmake reads -D only before -P: the checks were once passed after it and silently ignored)
+  # lvtraj_optimise_<name>: the deck with the --set assignments (a list; "" for none) gives the figures `checks`
+  function(lvtraj_optimise_figures_with name deck assignments checks)
+    add_test(NAME lvtraj_optimise_${name} COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
+             -DDECK=${_missions}/${deck}.json -DOUT=${_out}/${name} "-DSET=${assignments}" "-DCHECKS=${checks}" -P ${_figures})
+    set_tests_properties(lvtraj_optimise_${name} PROPERTIES TIMEOUT 600)
+  endfunction()
   function(lvtraj_optimise_figures deck checks)
-    add_test(NAME lvtraj_optimise_${deck} COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-             -DDECK=${_missions}/${deck}.json -DOUT=${_out}/${deck} "-DCHECKS=${checks}" -P ${_figures})
-    set_tests_properties(lvtraj_optimise_${deck} PROPERTIES TIMEOUT 600)
+    lvtraj_optimise_figures_with(${deck} ${deck} "" "${checks}")
   endfunction()
   lvtraj_optimise_figures(gto_demo "final_mass_kg:6789.44:6791.44;margin_kg:1289.44:1291.44;\
 injected_orbit.perigee_altitude_km:249.99:250.01;injected_orbit.apogee_altitude_km:35785:35787;\
@@ -129,17 +133,49 @@ injected_orbit.inclination_deg:5.99:6.01;injected_orbit.raan_deg:199.99:200.01;i
 injected_orbit.apogee_altitude_km:799.99:800.01;injected_orbit.inclination_deg:98.593:98.613")
   lvtraj_optimise_figures(ariane5_51deg "payload_kg:16075.05:16077.05;injected_orbit.perigee_altitude_km:259.99:260.01;\
 injected_orbit.apogee_altitude_km:259.99:260.01;injected_orbit.inclination_deg:51.59:51.61")
+  # A steering per phase (examples/lvtraj/phased.cpp): VLS-1's deck with the paper's polynomial pitch up to the end of
+  # the coast and the linear tangent law in stage 4 (examples/missions/vls1_linear_tangent.json). Measured 271.79 kg,
+  # coast 314.12 s, 26 iterations. Physics: at least the polynomial pitch's 271.55 kg (the vacuum law in the last
+  # burn, the lower pitch re-optimised with it). It is 0.10 kg above the hybrid method's 271.69 kg, which is no bound
+  # here: the hybrid method holds the direct optimum's lower flight (beta 74.22, 36.72, 52.46 deg up to the coast) and
+  # optimises only the vacuum part; this problem re-shapes the lower pitch too (beta 72.80, 35.78, 35.62 deg, a coast
+  # 10 s shorter). Given the hybrid method's lower flight (the next test) the linear tangent stays below the
+  # costate-free law. Tolerances: 0.1 kg above the measured figure, ten times the solver's payload noise (as the
+  # elliptic target's below); 10 m of the circle (the residuals' constraint tolerance).
+  lvtraj_optimise_figures(vls1_linear_tangent "payload_kg:271.55:271.89;injected_orbit.perigee_altitude_km:499.99:500.01;\
+injected_orbit.apogee_altitude_km:499.99:500.01")
+  # The hybrid method's lower flight: the pitch's t_bf at the final burnout (last_knot) and beta1..3 held at the
+  # direct optimum (vls1.json: 74.2207, 36.7167, 52.4596 deg, the printed digits of the JSON summary: 5e-5 deg moves
+  # the payload by far less than its noise), so only the coast and the linear tangent are free, as the hybrid method
+  # frees the coast and the costate-free law (its t_bf moves with the coast, by -4.6 s at the optimum: the same lower
+  # flight to that). Measured 271.67 kg: between the polynomial pitch's 271.55 kg and the costate-free optimum's
+  # 271.69 kg (the linear tangent is the flat-Earth optimum, the costate-free law the round Earth's); upper bound
+  # 271.69 + 0.01 kg, the solver's payload noise (mission/solve.hpp).
+  set(_hybrid_lower mission.steering.phases[0].last_knot=final_burnout)
+  foreach(bound start min max)
+    list(APPEND _hybrid_lower mission.steering.phases[0].beta_deg.${bound}=[74.2207,36.7167,52.4596])
+  endforeach()
+  lvtraj_optimise_figures_with(vls1_linear_tangent_hybrid_lower vls1_linear_tangent "${_hybrid_lower}"
+    "payload_kg:271.55:271.70;injected_orbit.perigee_altitude_km:499.99:500.01")
+  # With q <= 66 kPa (as vls1_max_q below: the shape carries the four path slots): measured 267.50 kg, 0.60 kg more
+  # than the polynomial pitch's 266.90 kg under the same limit, the peak on it; tolerances as vls1_max_q's.
+  lvtraj_optimise_figures_with(vls1_linear_tangent_max_q vls1_linear_tangent "mission.path_constraints={\"dynamic_pressure_Pa\": 66000}"
+    "payload_kg:267.40:267.60;path_constraints.dynamic_pressure_Pa.peak:65934:66000.066;\
+path_constraints.dynamic_pressure_Pa.multiplier:1:10000;injected_orbit.perigee_altitude_km:499.99:500.01")
+  # ... and `sweep` solves it at every point: over stage 4's propellant, 267.31, 271.79 (the deck's 820 kg: the figure
+  # above, to its printed digits) and 276.15 kg
+  add_test(NAME lvtraj_sweep_vls1_linear_tangent COMMAND lvtraj_command sweep ${_missions}/vls1_linear_tangent.json
+           --out ${_out}/sweep_linear_tangent --no-plots --vary stage4.propellant_kg=800:840:3)
+  set_tests_properties(lvtraj_sweep_vls1_linear_tangent PROPERTIES PASS_REGULAR_EXPRESSION
+    "820 +271\\.79 +converged.*3 point\\(s\\) in")
   # An elliptic target on the direct method's shape (examples/lvtraj/elliptic.cpp): VLS-1's deck to 300 x 800 km,
   # injected at perigee. Measured 307.15 kg (35.6 kg more than the 500 km circle: a lower injection, the apogee raised
   # by the injection speed), 15 iterations, as issue 9 measured it with the type-list vehicle (307.15 kg). Tolerances
   # as for the path constraints below (0.1 kg: ten times the payload noise); 10 m of perigee and apogee: the
   # residuals' constraint tolerance (1e-5 of 1 km / 10 m/s; 1e-4 m/s of speed at perigee is ~0.4 m of apogee).
-  add_test(NAME lvtraj_optimise_vls1_elliptic COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-           -DDECK=${_missions}/vls1.json -DOUT=${_out}/vls1_elliptic
-           "-DSET=mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}"
-           "-DCHECKS=payload_kg:307.05:307.25;injected_orbit.perigee_altitude_km:299.99:300.01;\
-injected_orbit.apogee_altitude_km:799.99:800.01" -P ${_figures})
-  set_tests_properties(lvtraj_optimise_vls1_elliptic PROPERTIES TIMEOUT 600)
+  lvtraj_optimise_figures_with(vls1_elliptic vls1 "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}"
+    "payload_kg:307.05:307.25;injected_orbit.perigee_altitude_km:299.99:300.01;\
+injected_orbit.apogee_altitude_km:799.99:800.01")
   add_test(NAME lvtraj_optimise_elliptic_hybrid COMMAND lvtraj_command optimise ${_missions}/vls_alfa.json --out ${_out}/unsupported
            --set "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}")
   set_tests_properties(lvtraj_optimise_elliptic_hybrid PROPERTIES PASS_REGULAR_EXPRESSION
@@ -159,26 +195,20 @@ injected_orbit.apogee_altitude_km:799.99:800.01" -P ${_figures})
   # heat flux inactive (multiplier 0). Tolerances: 0.1 kg is ten times the solver's payload noise (mission/solve.hpp)
   # and far below the limit's cost; the peak must sit on the limit (within 0.1 %: active) and hold it to 1e-6 (the
   # inequality tolerance is 1e-8 of the limit).
-  add_test(NAME lvtraj_optimise_vls1_max_q COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-           -DDECK=${_missions}/vls1.json -DOUT=${_out}/vls1_max_q
-           "-DSET=mission.path_constraints={\"dynamic_pressure_Pa\": 66000, \"heat_flux_W_m2\": 1e9}"
-           "-DCHECKS=payload_kg:266.80:267.00;path_constraints.dynamic_pressure_Pa.peak:65934:66000.066;\
+  lvtraj_optimise_figures_with(vls1_max_q vls1 "mission.path_constraints={\"dynamic_pressure_Pa\": 66000, \"heat_flux_W_m2\": 1e9}"
+    "payload_kg:266.80:267.00;path_constraints.dynamic_pressure_Pa.peak:65934:66000.066;\
 path_constraints.dynamic_pressure_Pa.multiplier:1:10000;path_constraints.heat_flux_W_m2.multiplier:0:0;\
-injected_orbit.perigee_altitude_km:499.99:500.01;injected_orbit.apogee_altitude_km:499.99:500.01" -P ${_figures})
-  set_tests_properties(lvtraj_optimise_vls1_max_q PROPERTIES TIMEOUT 600)
+injected_orbit.perigee_altitude_km:499.99:500.01;injected_orbit.apogee_altitude_km:499.99:500.01")
   # The same on a table shape (its problem always carries the four slots; unlimited, the flights track no peaks; the
   # solver then sees four inequalities at -1, and the three figures above, their iterations and evaluations were
   # measured unchanged): Ariane 5 to 260 km, 51.6 deg with q <= 30 kPa (86 % of its free 34.97 kPa).
   # Measured 15979.31 kg, 96.74 kg less, multiplier 1360 kg; tolerances as above (1 kg: the table decks' noise,
   # above).
-  add_test(NAME lvtraj_optimise_ariane5_51deg_max_q COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
-           -DDECK=${_missions}/ariane5_51deg.json -DOUT=${_out}/ariane5_51deg_max_q
-           "-DSET=mission.path_constraints={\"dynamic_pressure_Pa\": 30000}"
-           "-DCHECKS=payload_kg:15978.31:15980.31;path_constraints.dynamic_pressure_Pa.peak:29970:30000.03;\
-path_constraints.dynamic_pressure_Pa.multiplier:1:100000;injected_orbit.inclination_deg:51.59:51.61" -P ${_figures})
-  set_tests_properties(lvtraj_optimise_ariane5_51deg_max_q PROPERTIES TIMEOUT 600)
+  lvtraj_optimise_figures_with(ariane5_51deg_max_q ariane5_51deg "mission.path_constraints={\"dynamic_pressure_Pa\": 30000}"
+    "payload_kg:15978.31:15980.31;path_constraints.dynamic_pressure_Pa.peak:29970:30000.03;\
+path_constraints.dynamic_pressure_Pa.multiplier:1:100000;injected_orbit.inclination_deg:51.59:51.61")
   # The new shapes' limits, refused by JSON path before any flight or output (the deck itself parses).
-  set(_supports "\\(lvtraj optimise supports three shapes")
+  set(_supports "\\(lvtraj optimise supports four shapes")
   function(lvtraj_optimise_refused name deck assignment expected)
     add_test(NAME lvtraj_optimise_${name} COMMAND lvtraj_command optimise ${_missions}/${deck}.json --out ${_out}/unsupported
              "--set=${assignment}")
@@ -198,6 +228,21 @@ path_constraints.dynamic_pressure_Pa.multiplier:1:100000;injected_orbit.inclinat
     "mission.path_constraints = {}: must be absent with method hybrid ${_supports}")
   lvtraj_optimise_refused(polynomial_inclined vls1 mission.target.inclination_deg=30
     "mission.target = \"circular\": must be a circular target, or an elliptic one injected at_perigee, without inclination_deg with steering polynomial_pitch")
+  lvtraj_optimise_refused(phases_hybrid vls1_linear_tangent mission.solver.method=hybrid
+    "mission.solver.method = \"hybrid\": must be \"direct\" with steering phases ${_supports}")
+  lvtraj_optimise_refused(phases_inclined vls1_linear_tangent mission.target.inclination_deg=30
+    "mission.target = \"circular\": must be a circular target without inclination_deg with steering phases ${_supports}")
+  # checked on the deck's vehicle before any output: the pitch's knot after the vertical rise, and a linear tangent
+  # that would leave the polynomial pitch one sub-phase (VLS-1's stage2)
+  lvtraj_optimise_refused(phases_one_sub_phase vls1_linear_tangent "mission.steering.phases[1].from_stage=stage2"
+    "mission.steering.phases\\[1\\].from_stage = 1: must be a stage that leaves the polynomial pitch two sub-phases or more")
+  lvtraj_optimise_refused(phases_vertical_rise vls1_linear_tangent "mission.steering.phases[0].vertical_rise_s=70"
+    "mission.steering.phases\\[0\\].vertical_rise_s = 70.0: must be < the pitch program's first knot t_b1 = 62.8")
+  lvtraj_optimise_refused(polynomial_vertical_rise vls1 "mission.steering.vertical_rise_s=70"
+    "mission.steering.vertical_rise_s = 70.0: must be < the pitch program's first knot t_b1 = 62.8")
+  add_test(NAME lvtraj_optimise_phases_writes_nothing COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
+           -DDECK=${_missions}/vls1_linear_tangent.json -DOUT=${_out}/phases_bad -DMODE=bad
+           -DSET=mission.steering.phases[1].from_stage=stage2 -P ${_check})
   add_test(NAME lvtraj_optimise_table_writes_nothing COMMAND ${CMAKE_COMMAND} -DLVTRAJ=$<TARGET_FILE:lvtraj_command>
            -DDECK=${_missions}/gto_demo.json -DOUT=${_out}/table_bad -DMODE=bad -DSET=mission.solver.method=hybrid -P ${_check})
 endif()

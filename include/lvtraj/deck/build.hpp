@@ -92,14 +92,37 @@ using deck_sequence = vehicle::sequence<>;
   return s.knot == "first_stage_end" ? mission::pitch_knot::first_stage_end : mission::pitch_knot::first_burnout;
 }
 
-/// The deck's polynomial pitch program at its start values (family polynomial_pitch): the optimiser's law
-/// (mission::polynomial_pitch_program), t_b1 at the deck's knot, t_bf at the end of the last sub-phase.
+/// The deck's polynomial pitch program at its start values (family polynomial_pitch, or a `phases` steering's first
+/// phase over every sub-phase): the optimiser's law (mission::polynomial_pitch_program), t_b1 at the deck's knot,
+/// t_bf at the end of the last sub-phase.
+/// \throws deck_error naming the vertical rise's JSON path when the rise does not end before t_b1
 [[nodiscard]] inline control::polynomial_pitch polynomial_pitch_of(const steering_description& s, const deck_vehicle& v) {
   const mission::polynomial_pitch_program program{s.vertical_rise, pitch_knot_of(s)};
   const auto law = program.law(s.beta.start.data(), v, std::nullopt);
-  if (!(law.t_b1 > s.vertical_rise))
-    fail("mission.steering.vertical_rise_s", s.vertical_rise, "< the pitch program's first knot t_b1 = " + shortest(law.t_b1) + " s (" + s.knot + ")");
+  const std::string path = s.family == phased_family ? "mission.steering.phases[0].vertical_rise_s" : "mission.steering.vertical_rise_s";
+  if (!(law.t_b1 > s.vertical_rise)) fail(path, s.vertical_rise, "< the pitch program's first knot t_b1 = " + shortest(law.t_b1) + " s (" + s.knot + ")");
   return law;
+}
+
+/// The sub-phase index (in flight order, from 0) at which the linear tangent of a `phases` steering takes over: the
+/// ignition of stage s.linear_tangent_stage (its first sub-phase).
+/// \throws deck_error naming mission.steering.phases[1].from_stage when it leaves the polynomial pitch fewer than two
+/// sub-phases (its knot t_b1, the first burnout, must come before its end t_bf)
+[[nodiscard]] inline std::size_t linear_tangent_phase_of(const steering_description& s, const deck_vehicle& v) {
+  std::size_t k = 0, at = 0;
+  bool found = false;
+  v.element<0>().for_each_phase([&](const auto& ph) {
+    if (!found && ph.member == s.linear_tangent_stage) {
+      at = k;
+      found = true;
+    }
+    ++k;
+  });
+  if (!found || at < 2)
+    fail("mission.steering.phases[1].from_stage", s.linear_tangent_stage,
+         "a stage that leaves the polynomial pitch two sub-phases or more (it starts at sub-phase " + std::to_string(at) +
+             "; the pitch's knot t_b1 at the first burnout must come before its end t_bf)");
+  return at;
 }
 
 /// The one table size every deck flies (families angle_table and inertial_plane_table, 2 to table_nodes nodes): a
