@@ -1,10 +1,15 @@
 # direct_test and objectives_test fly the same VLS-1 direct problem: one unity translation unit compiles it once.
 lvtraj_add_test(test_mission_direct direct_test.cpp objectives_test.cpp)
-lvtraj_add_test(test_mission_hybrid hybrid_test.cpp)
+# The two hybrid suites run the hybrid method on the same two vehicles: its instantiations (the swarm, both modes'
+# flights and dual-number replays, the polishes) and the direct solves before it are compiled once, in a library of
+# their own (direct_then_hybrid.hpp).
+add_library(lvtraj_test_hybrid STATIC direct_then_hybrid.cpp)
+target_link_libraries(lvtraj_test_hybrid PUBLIC lvtraj::lvtraj)
 find_package(Threads REQUIRED)
-target_link_libraries(test_mission_hybrid PRIVATE Threads::Threads)
+lvtraj_add_test(test_mission_hybrid hybrid_test.cpp)
+target_link_libraries(test_mission_hybrid PRIVATE lvtraj_test_hybrid Threads::Threads)
 lvtraj_add_test(test_mission_hybrid_seeds hybrid_seeds_test.cpp)
-target_link_libraries(test_mission_hybrid_seeds PRIVATE Threads::Threads)
+target_link_libraries(test_mission_hybrid_seeds PRIVATE lvtraj_test_hybrid Threads::Threads)
 lvtraj_add_test(test_mission_gto gto_test.cpp)
 lvtraj_add_test(test_mission_linear_tangent linear_tangent_test.cpp)
 lvtraj_add_test(test_mission_inclination inclination_test.cpp)

@@ -16,7 +16,6 @@ namespace {
 using namespace lvtraj;
 namespace vls1 = vehicles::vls1;
 namespace alfa = vehicles::vls_alfa;
-using first = dynamics::inertial_orbit_plane;
 
 constexpr int seeds = 20;  // 40 hybrid runs, about 15 s of CPU on 2 threads
 
@@ -29,17 +28,17 @@ struct spread {
   [[nodiscard]] double width() const { return hi - lo; }
 };
 
-template <std::size_t CoastIndex, class Vehicle>
-void expect_same_optimum_from_every_seed(const std::string& name, Vehicle v, std::size_t coast_phase, double payload_guess,
-                                         double coast_guess) {
-  const test::direct_then_hybrid<Vehicle, CoastIndex> d(std::move(v), coast_phase, payload_guess, coast_guess);
+template <class Case>
+void expect_same_optimum_from_every_seed(const std::string& name, typename Case::vehicle_type v, std::size_t coast_phase,
+                                         double payload_guess, double coast_guess) {
+  const Case d(std::move(v), coast_phase, payload_guess, coast_guess);
   ASSERT_TRUE(d.direct.converged()) << name;
   spread margin, zero_margin, depletion, modes;
   for (int seed = 1; seed <= seeds; ++seed) {
     mission::hybrid_options o;
     o.threads = 2;
     o.seed = static_cast<std::uint64_t>(seed);
-    const auto h = mission::hybrid_method<first, CoastIndex>(d.setup, o);
+    const auto h = test::hybrid_method(d, o);
     EXPECT_TRUE(h.converged()) << name << " seed " << seed << ": " << h.mode_i.message() << " / " << h.mode_ii.message();
     margin.add(h.margin);
     zero_margin.add(h.payload_zero_margin);
@@ -60,12 +59,12 @@ void expect_same_optimum_from_every_seed(const std::string& name, Vehicle v, std
 }
 
 TEST(HybridSeeds, Vls1ReachesTheSameOptimumFromEverySeed) {
-  expect_same_optimum_from_every_seed<vls1::coast_index>("VLS-1", vls1::make(), 3, 270.5, 347.71);
+  expect_same_optimum_from_every_seed<test::vls1_case>("VLS-1", vls1::make(), 3, 270.5, 347.71);
 }
 
 TEST(HybridSeeds, VlsAlfaReachesTheSameOptimumFromEverySeed) {
-  expect_same_optimum_from_every_seed<alfa::coast_index>("VLS-Alfa", alfa::make(alfa::reading::from_text), alfa::coast_phase,
-                                                         200.0, 300.0);
+  expect_same_optimum_from_every_seed<test::vls_alfa_case>("VLS-Alfa", alfa::make(alfa::reading::from_text),
+                                                           alfa::coast_phase, 200.0, 300.0);
 }
 
 }  // namespace

@@ -13,6 +13,8 @@ namespace alfa = vehicles::vls_alfa;
 using first = dynamics::inertial_orbit_plane;
 
 using test::direct_then_hybrid;
+using test::vls1_case;
+using test::vls_alfa_case;
 
 void expect_injected(const std::array<double, 3>& r) {
   EXPECT_LT(std::abs(r[0]), 10.0);  // the 10 m and 0.01 m/s
@@ -21,9 +23,9 @@ void expect_injected(const std::array<double, 3>& r) {
 }
 
 TEST(HybridMethod, Vls1IsAtLeastAsGoodAsTheDirectMethodAndTheModesAgree) {
-  const direct_then_hybrid<vls1::type, vls1::coast_index> d(vls1::make(), 3, 270.5, 347.71);
+  const vls1_case d(vls1::make(), 3, 270.5, 347.71);
   ASSERT_TRUE(d.direct.converged());
-  const auto h = mission::hybrid_method<first, vls1::coast_index>(d.setup);
+  const auto h = test::hybrid_method(d);
   ASSERT_TRUE(h.converged()) << h.mode_i.message() << "\n" << h.mode_ii.message();
   expect_injected(h.residuals_i);
   expect_injected(h.residuals_ii);
@@ -36,9 +38,9 @@ TEST(HybridMethod, Vls1IsAtLeastAsGoodAsTheDirectMethodAndTheModesAgree) {
 
 TEST(HybridMethod, VlsAlfaBothPropellantReadingsInject) {
   for (const auto reading : {alfa::reading::from_text, alfa::reading::as_printed}) {
-    const direct_then_hybrid<alfa::type, alfa::coast_index> d(alfa::make(reading), alfa::coast_phase, 200.0, 300.0);
+    const vls_alfa_case d(alfa::make(reading), alfa::coast_phase, 200.0, 300.0);
     ASSERT_TRUE(d.direct.converged()) << alfa::to_string(reading);
-    const auto h = mission::hybrid_method<first, alfa::coast_index>(d.setup);
+    const auto h = test::hybrid_method(d);
     EXPECT_TRUE(h.mode_i.converged()) << alfa::to_string(reading) << ": " << h.mode_i.message();
     expect_injected(h.residuals_i);
     expect_injected(h.residuals_ii);
@@ -53,8 +55,8 @@ TEST(HybridMethod, VlsAlfaBothPropellantReadingsInject) {
 template <class Vehicle, std::size_t CoastIndex>
 void expect_polish_alone_finds_the_hybrid_optimum(const direct_then_hybrid<Vehicle, CoastIndex>& d, const char* name) {
   ASSERT_TRUE(d.direct.converged()) << name;
-  const auto h = mission::hybrid_method<first, CoastIndex>(d.setup);
-  const auto p = mission::direct_then_polish<first, CoastIndex>(d.setup);
+  const auto h = test::hybrid_method(d);
+  const auto p = test::direct_then_polish(d);
   ASSERT_TRUE(p.converged()) << name << ": " << p.mode_i.message() << "\n" << p.mode_ii.message();
   EXPECT_EQ(p.starts, 1) << name;  // the continued start itself reaches the constraints
   EXPECT_EQ(p.swarm.evaluations, 0) << name;
@@ -68,17 +70,17 @@ void expect_polish_alone_finds_the_hybrid_optimum(const direct_then_hybrid<Vehic
 }
 
 TEST(HybridMethod, DirectThenPolishFindsTheHybridOptimumWithoutTheSwarm) {
-  expect_polish_alone_finds_the_hybrid_optimum(direct_then_hybrid<vls1::type, vls1::coast_index>(vls1::make(), 3, 270.5, 347.71),
+  expect_polish_alone_finds_the_hybrid_optimum(vls1_case(vls1::make(), 3, 270.5, 347.71),
                                                "VLS-1");
   for (const auto reading : {alfa::reading::from_text, alfa::reading::as_printed}) {
     expect_polish_alone_finds_the_hybrid_optimum(
-        direct_then_hybrid<alfa::type, alfa::coast_index>(alfa::make(reading), alfa::coast_phase, 200.0, 300.0),
+        vls_alfa_case(alfa::make(reading), alfa::coast_phase, 200.0, 300.0),
         alfa::to_string(reading));
   }
 }
 
 TEST(HybridMethod, SwarmIsIdenticalWithOneAndTwoThreads) {
-  const direct_then_hybrid<vls1::type, vls1::coast_index> d(vls1::make(), 3, 270.5, 347.71);
+  const vls1_case d(vls1::make(), 3, 270.5, 347.71);
   using P1 = mission::min_propellant_problem<first, vls1::type, atmosphere::us76, vls1::coast_index>;
   const P1 p(d.setup, d.direct.payload);
   auto o = optimize::particle_swarm<P1>::options::constriction();
