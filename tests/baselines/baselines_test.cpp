@@ -246,11 +246,19 @@ TEST(Baselines, FullFlightsFromTheCommonStartAgree) {
 // steps. The flat one rounds differently (sin/cos instead of tan,
 // V instead of |v_rel|, ...); the step-size controller amplifies that at the kinks of the US76 layers (11, 20, 32,
 // 47, 51 km), where most rejections happen, into a slightly different step sequence: the same trajectory to within
-// the integration error (~1 cm), a few percent more or fewer right-hand sides. BENCHMARKS.md compares per flight and
-// per right-hand side.
+// the integration error, a few percent more or fewer right-hand sides. BENCHMARKS.md compares per flight and per
+// right-hand side. The integration error is measured against the flight at rtol 1e-13: a controller that keeps each
+// accepted step's local error below rtol |x| has a global error of at most their sum, ~120 steps x 1e-9 = 1.2e-7
+// relative (measured after issue 12's Cartesian kinematics moved the common start by roundoff: lvtraj 2.7e-8, 18 cm,
+// the flat baseline 8.4e-9; they agreed to ~1 cm before by the chance of similar step sequences), so each lies within
+// it of the reference and the two within twice it of each other.
 TEST(Baselines, AtTheBenchmarkToleranceTheWorkIsComparable) {
   const auto f = fly_all(baselines::common_start_time, 1e-9, true);
-  expect_same_flight(f, 1e-8);
+  const auto reference = fly_all(baselines::common_start_time, 1e-13).a.final_state;
+  constexpr double global_error = 120 * 1e-9;
+  expect_same_flight(f, 2 * global_error);
+  expect_same_final(f.a.final_state, reference, global_error, "lvtraj at 1e-9 vs at 1e-13");
+  expect_same_final(f.b.x, reference, global_error, "flat at 1e-9 vs lvtraj at 1e-13");
   EXPECT_EQ(f.c.steps, f.a.steps);
   EXPECT_EQ(f.c.rejected_steps, f.a.rejected_steps);
   EXPECT_EQ(f.c.rhs_evaluations, f.a.rhs_evaluations);
