@@ -51,20 +51,13 @@ inline lvtraj::mission::direct_bounds direct_bounds_of(const lvtraj::deck::descr
   return b;
 }
 
-/// The flights' options: the deck's tolerance, relative and absolute.
-inline lvtraj::simulate::options flight_options_of(const lvtraj::deck::description& d) {
-  lvtraj::simulate::options fo;
-  fo.relative_tolerance = fo.absolute_tolerance = d.mission.relative_tolerance;
-  return fo;
-}
-
 /// The problem with the deck's target, bounds, flight tolerance and (Path = deck_path_limits) path limits.
 template <std::size_t CoastIndex, class Path = lvtraj::mission::no_path_constraints, class Target = lvtraj::mission::circular_orbit>
 direct_problem<CoastIndex, Path, Target> make_direct_problem(const lvtraj::deck::description& d) {
   Path path{};
   if constexpr (Path::count > 0) path = path_limits_of(d);
   return {lvtraj::deck::make_vehicle(d.vehicle), lvtraj::deck::make_environment(d.environment), target_of<Target>(d.mission.target),
-          d.mission.steering.vertical_rise, flight_options_of(d), direct_bounds_of(d), lvtraj::deck::pitch_knot_of(d.mission.steering),
+          d.mission.steering.vertical_rise, lvtraj::deck::flight_options_of(d), direct_bounds_of(d), lvtraj::deck::pitch_knot_of(d.mission.steering),
           path};
 }
 

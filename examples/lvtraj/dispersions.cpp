@@ -55,7 +55,7 @@ disp::nominal_inputs nominal_inputs_of(const deck::description& d, const deck::d
   disp::nominal_inputs in;
   in.target = {m.target.altitude};
   in.vertical_rise = m.steering.vertical_rise;
-  in.flight = flight_options_of(d);
+  in.flight = lvtraj::deck::flight_options_of(d);
   in.direct = direct_bounds_of(d);
   in.reserve = dd.reserve;
   if (m.final_burn_min_fraction) in.final_burn_min_fraction = in.bounds.burn_fraction_min = *m.final_burn_min_fraction;

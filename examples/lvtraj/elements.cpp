@@ -29,11 +29,9 @@ elements_problem make_problem(const deck::description& d) {
   const mission::launch_delay_variable delay{m.launch_delay.given ? m.launch_delay.min : 0.0, m.launch_delay.given ? m.launch_delay.max : 0.0};
   // no final_burn: the last burn to depletion (its cut-off fixed there)
   const mission::final_burn_variable<0> cutoff{m.final_burn_min_fraction.value_or(1.0)};
-  lvtraj::simulate::options fo;
-  fo.relative_tolerance = fo.absolute_tolerance = m.relative_tolerance;
   // 100 kg: the objective's scale (gto_demo's)
   return {deck::make_vehicle(d.vehicle), env, elements_controls(delay, make_table_program<deck::deck_angle_table>(d), cutoff), target,
-          mission::maximum_final_mass{100.0}, fo, {}, path_limits_of(d)};
+          mission::maximum_final_mass{100.0}, deck::flight_options_of(d), {}, path_limits_of(d)};
 }
 
 }  // namespace

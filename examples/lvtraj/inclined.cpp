@@ -22,11 +22,9 @@ constexpr int azimuth_index = inclined_problem::num_variables - 1;
 
 inclined_problem make_problem(const deck::description& d) {
   const auto& m = d.mission;
-  lvtraj::simulate::options fo;
-  fo.relative_tolerance = fo.absolute_tolerance = m.relative_tolerance;
   return {deck::make_vehicle(d.vehicle), deck::make_environment(d.environment),
           inclined_controls({m.payload.min, m.payload.max}, make_table_program<deck::deck_plane_table>(d)),
-          {{m.target.altitude}, *m.target.inclination}, mission::maximum_payload{}, fo, {}, path_limits_of(d)};
+          {{m.target.altitude}, *m.target.inclination}, mission::maximum_payload{}, deck::flight_options_of(d), {}, path_limits_of(d)};
 }
 
 }  // namespace

@@ -37,13 +37,11 @@ phased_problem<CoastIndex> make_problem(const deck::description& d) {
   auto v = deck::make_vehicle(d.vehicle);
   const mission::payload_variable payload{m.payload.min, m.payload.max};
   const phased_steering steering = phased_steering_of(d, v);
-  lvtraj::simulate::options fo;
-  fo.relative_tolerance = fo.absolute_tolerance = m.relative_tolerance;
   auto controls = [&] {
     if constexpr (CoastIndex == mission::no_coast) return phased_controls<CoastIndex>(payload, steering);
     else return phased_controls<CoastIndex>(payload, mission::coast_variable<CoastIndex>{m.coast.min, m.coast.max}, steering);
   }();
-  return {std::move(v), deck::make_environment(d.environment), std::move(controls), {m.target.altitude}, mission::maximum_payload{}, fo,
+  return {std::move(v), deck::make_environment(d.environment), std::move(controls), {m.target.altitude}, mission::maximum_payload{}, deck::flight_options_of(d),
           {}, path_limits_of(d)};
 }
 

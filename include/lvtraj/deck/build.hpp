@@ -87,6 +87,13 @@ using deck_sequence = vehicle::sequence<>;
   return env;
 }
 
+/// The flights' options of the deck's optimisations: its mission tolerance, relative and absolute.
+[[nodiscard]] inline simulate::options flight_options_of(const description& d) {
+  simulate::options fo;
+  fo.relative_tolerance = fo.absolute_tolerance = d.mission.relative_tolerance;
+  return fo;
+}
+
 /// The deck's knot (mission.steering.knot) as the mission layer's.
 [[nodiscard]] inline mission::pitch_knot pitch_knot_of(const steering_description& s) {
   return s.knot == "first_stage_end" ? mission::pitch_knot::first_stage_end : mission::pitch_knot::first_burnout;
