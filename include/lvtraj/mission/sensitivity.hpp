@@ -189,25 +189,6 @@ template <class Problem>
   return out;
 }
 
-template <class Problem, class D, class Seed>
-[[nodiscard]] problem_derivatives<Problem> replay_point(const Problem& p, const typename Problem::variables& x,
-                                                        const nominal_point<Problem>& point, const derivative_logs& logs,
-                                                        Seed&& seed);
-
-/// The objective's and residuals' derivatives at x with the forward-mode scalar D (lvtraj::forward_scalar<n>, or any
-/// dual number type: `seed(value, k)` makes x_k's), using `logs` for the flights' steps.
-template <class Problem, class D, class Seed>
-[[nodiscard]] problem_derivatives<Problem> differentiate(const Problem& p, const typename Problem::variables& x,
-                                                         derivative_logs& logs, Seed&& seed) {
-  if constexpr (!replayable<Problem, D>()) {
-    problem_derivatives<Problem> out;
-    out.supported = false;
-    return out;
-  } else {
-    return replay_point<Problem, D>(p, x, fly_logged(p, x, logs), logs, std::forward<Seed>(seed));
-  }
-}
-
 /// The derivatives at x from its nominal flight `point`, flown by fly_logged() into `logs`: one dual-number replay
 /// of the logged steps, the decision variables seeded where they enter the flight.
 template <class Problem, class D, class Seed>
@@ -315,6 +296,20 @@ template <class Problem, class D, class Seed>
     out.replay_residual_mismatch = std::max(out.replay_residual_mismatch, std::abs(value(rd[static_cast<std::size_t>(i)]) - out.c[i]));
   out.ok = true;
   return out;
+}
+
+/// The objective's and residuals' derivatives at x with the forward-mode scalar D (lvtraj::forward_scalar<n>, or any
+/// dual number type: `seed(value, k)` makes x_k's), using `logs` for the flights' steps.
+template <class Problem, class D, class Seed>
+[[nodiscard]] problem_derivatives<Problem> differentiate(const Problem& p, const typename Problem::variables& x,
+                                                         derivative_logs& logs, Seed&& seed) {
+  if constexpr (!replayable<Problem, D>()) {
+    problem_derivatives<Problem> out;
+    out.supported = false;
+    return out;
+  } else {
+    return replay_point<Problem, D>(p, x, fly_logged(p, x, logs), logs, std::forward<Seed>(seed));
+  }
 }
 
 /// The step logs a derivative call reserves: 16384 steps (512 KiB) each; VLS-1 takes ~400 at rtol 1e-12.
