@@ -1,4 +1,4 @@
-# Issue 6: the benchmarks (Google Benchmark). Built only with -DLVTRAJ_BUILD_BENCHMARKS=ON, in Release;
+# The benchmarks (Google Benchmark). Built only with -DLVTRAJ_BUILD_BENCHMARKS=ON, in Release;
 # run them with scripts/bench.sh (which also times the compilation of one mission: benchmarks/compile_time.sh).
 find_package(benchmark REQUIRED)
 
@@ -9,7 +9,7 @@ target_link_libraries(lvtraj_bench PRIVATE Threads::Threads)
 target_link_libraries(lvtraj_bench PRIVATE lvtraj::lvtraj benchmark::benchmark benchmark::benchmark_main)
 target_include_directories(lvtraj_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# Issue 12: exact derivatives of a flight against central differences (own binary: it instantiates dual flights).
+# Exact derivatives of a flight against central differences (own binary: it instantiates dual flights).
 add_executable(lvtraj_bench_sensitivity bench_sensitivity.cpp)
 target_link_libraries(lvtraj_bench_sensitivity PRIVATE lvtraj::lvtraj benchmark::benchmark benchmark::benchmark_main)
 target_include_directories(lvtraj_bench_sensitivity PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,4 +1,4 @@
-// Issue 11: a run-time sequence vehicle (vehicle::sequence, the type every mission deck builds) against the same
+// A run-time sequence vehicle (vehicle::sequence, the type every mission deck builds) against the same
 // vehicle written as a compile-time type list, complete flights from the pad per second (inertial orbit-plane
 // formulation, adaptive Dormand-Prince 5(4), rtol = atol = 1e-9), in the same run:
 //   deck/<vehicle>/type_list : vehicles/<vehicle>.hpp's launch_vehicle<burn<...>, ...> (the baseline);

@@ -4,7 +4,7 @@
 //   flight/pad/...    : each implementation's own complete flight from the pad (t = 0), through the Cartesian
 //                       start-up chart where the planet-fixed formulation needs it;
 //   flight/dense/...  : lvtraj from the pad with dense output (1 Hz samples);
-//   flight/pad_odeint/...: lvtraj from the pad as before issue 12 (odeint's step-size control, steps across the
+//   flight/pad_odeint/...: lvtraj from the pad under odeint's step-size control (steps across the
 //                       atmosphere's kinks): the baseline of flight/pad/lvtraj in the same run;
 //   flight/pair/...   : lvtraj from the pad with Dormand-Prince 5(4) or Fehlberg 7(8), rtol = atol = 10^-arg.
 // Counters per flight: right-hand side evaluations, accepted and rejected steps.
@@ -44,7 +44,7 @@ void time_lvtraj_flights(benchmark::State& state, Fly fly) {
   if (samples > 0) state.counters["samples"] = static_cast<double>(samples);
 }
 
-/// The step control before issue 12: odeint's, steps across the atmosphere's kinks, the Cartesian start-up chart
+/// odeint's step control: its own step adjuster, steps across the atmosphere's kinks, the Cartesian start-up chart
 /// left at 5 m/s.
 lvtraj::simulate::options before_issue12(lvtraj::simulate::options o) {
   o.controller = lvtraj::simulate::step_control::odeint;
@@ -126,7 +126,7 @@ BENCHMARK_TEMPLATE(BM_flight_lvtraj, dyn::inertial_orbit_plane, true, false, tru
 BENCHMARK_TEMPLATE(BM_flight_lvtraj, dyn::planet_fixed, true, false, true)
     ->Name("flight/pad_odeint/lvtraj/planet_fixed")->Unit(benchmark::kMicrosecond)->ComputeStatistics("min", min_of);
 
-// Issue 12: does the higher-order pair fly VLS-1 in fewer right-hand sides? From the pad, rtol = atol = 10^-arg.
+// Does the higher-order pair fly VLS-1 in fewer right-hand sides? From the pad, rtol = atol = 10^-arg.
 template <class F, class Stepper>
 void BM_flight_pair(benchmark::State& state) {
   const auto& s = setup();

@@ -1,4 +1,4 @@
-// Issue 9's benchmark: the GTO demonstration vehicle (vehicles/gto_demo.hpp: core with ground-lit and air-lit
+// The transfer-orbit benchmark: the GTO demonstration vehicle (vehicles/gto_demo.hpp: core with ground-lit and air-lit
 // strap-ons, upper stage) to a 250 x 35786 km, 6 deg transfer orbit with all five elements given, maximum final mass,
 // optimised from the crude start (straight-line pitch, no yaw, full burn), flights at rtol 1e-10 as in
 // tests/mission/gto_test.cpp. Wall time per optimisation; counters: flights, iterations, margin.

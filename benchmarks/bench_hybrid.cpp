@@ -1,7 +1,7 @@
-// Issue 4: the hybrid method's cost. PSO wall time for the VLS-Alfa indirect phase (mode (i): coast + final burn
+// The hybrid method's cost. PSO wall time for the VLS-Alfa indirect phase (mode (i): coast + final burn
 // under the costate-free law, resumed from the coast start) with 1 and 2 threads, and the whole hybrid run
 // (direct method, PSO, Newton shooting, both polishes, the zero-margin secant) for VLS-1 and VLS-Alfa, with finite
-// differences (the baseline) and with the flights' exact derivatives (issue 12).
+// differences (the baseline) and with the flights' exact derivatives (mission/sensitivity.hpp).
 #include <benchmark/benchmark.h>
 
 #include <lvtraj/mission/hybrid.hpp>

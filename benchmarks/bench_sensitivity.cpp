@@ -1,4 +1,4 @@
-// Issue 12, sections 1-2: the exact derivatives of one flight (mission/sensitivity.hpp) against the central
+// The exact derivatives of one flight (mission/sensitivity.hpp) against the central
 // differences they replace, with Eigen's AutoDiffScalar<Matrix<double, n, 1>> (the library's) and with a small dual
 // type of our own (benchmarks/baselines/dual.hpp); and the optimisations with exact derivatives against finite
 // differences, in one run: VLS-1's direct method from the paper's Table 3 point (1st formulation) and the

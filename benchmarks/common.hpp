@@ -1,5 +1,5 @@
 #pragma once
-/// \file What every benchmark of issue 6 shares: VLS-1 (reading (b), the paper's Table 3 pitch program), the flight
+/// \file What every speed benchmark shares: VLS-1 (reading (b), the paper's Table 3 pitch program), the flight
 /// options (adaptive Dormand-Prince 5(4), rtol = atol = 1e-9), the common regular start (t = 20 s) and states along
 /// the flight, built once per process (function-local statics, constructed outside every timed loop).
 #include <algorithm>

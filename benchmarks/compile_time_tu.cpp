@@ -1,4 +1,4 @@
-// The translation unit whose compilation benchmarks/compile_time.sh times (issue 6): the whole library through the
+// The translation unit whose compilation benchmarks/compile_time.sh times: the whole library through the
 // umbrella header, and one mission instantiated -- the VLS-1 direct method (max_payload_problem + maximise_payload)
 // in the 1st formulation, which pulls in the vehicle type list, US76, the polynomial pitch program, the simulator with
 // its Cartesian start-up chart machinery, odeint's Dormand-Prince 5(4) and the gradient-projection optimiser.

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Derived figures of issue 6 from a Google Benchmark JSON file (lvtraj_bench --benchmark_out=... with repetitions):
+"""Derived speed figures from a Google Benchmark JSON file (lvtraj_bench --benchmark_out=... with repetitions):
 per-evaluation and per-flight times, the ratios (a)/(b) and (c)/(a), flights per second, PSO parallel efficiency.
 Uses the fastest repetition ("min", the least disturbed on a shared machine; or "median", "mean") of the CPU time
 for single-threaded benchmarks and of the wall time for the optimisers.
@@ -99,7 +99,7 @@ def main(paths, statistic="min"):
     ratio("lvtraj/cartesian", "flat/cartesian", "pad/lvtraj/cartesian", "pad/oo/cartesian",
           "Cartesian: lvtraj / flat (RHS); lvtraj / OO (flights from the pad)")
     p("")
-    p("Issue 12, from the pad: PI control + steps landed on the atmosphere's kinks against odeint's control")
+    p("Step control, from the pad: PI control + steps landed on the atmosphere's kinks against odeint's control")
     p("| formulation | speed-up per flight | RHS before / after | rejected before / after [% of steps tried] |")
     p("|---|---|---|---|")
     for f in ("cartesian", "inertial_orbit_plane", "planet_fixed"):

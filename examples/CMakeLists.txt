@@ -24,7 +24,7 @@ endif()
 lvtraj_add_example(dispersions dispersions/main.cpp)
 target_link_libraries(dispersions PRIVATE lvtraj_dispersion_runner)
 
-# The `lvtraj` command (issue 11): missions from a JSON deck, installed as bin/lvtraj.
+# The `lvtraj` command: missions from a JSON deck, installed as bin/lvtraj.
 lvtraj_add_example(lvtraj_command lvtraj/main.cpp lvtraj/optimise.cpp lvtraj/hybrid.cpp lvtraj/path.cpp lvtraj/elliptic.cpp lvtraj/elements.cpp
                     lvtraj/inclined.cpp lvtraj/phased.cpp
                     lvtraj/sweep.cpp lvtraj/dispersions.cpp)
@@ -38,5 +38,5 @@ set_source_files_properties(lvtraj/optimise.cpp lvtraj/hybrid.cpp lvtraj/dispers
 install(TARGETS lvtraj_command RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY missions/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lvtraj/missions FILES_MATCHING PATTERN "*.json")
 
-# VLS-Alfa's upper stage designed from its components (issue 13).
+# VLS-Alfa's upper stage designed from its components.
 lvtraj_add_example(l75_design l75_design/main.cpp)

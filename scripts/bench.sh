@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 6 benchmarks, the one command behind BENCHMARKS.md: installs what is missing, configures a Release build with
+# The speed benchmarks, the one command behind BENCHMARKS.md: installs what is missing, configures a Release build with
 # the benchmarks (no tests) in build/bench (or $LVTRAJ_BENCH_DIR), builds it, runs every benchmark three times
 # (aggregates only; JSON in <dir>/bench-1.json), prints the derived figures (benchmarks/summarize.py, needs python3)
 # and times the compilation of one mission (benchmarks/compile_time.sh). Extra arguments go to the benchmark binary,

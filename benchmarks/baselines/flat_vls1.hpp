@@ -1,5 +1,5 @@
 #pragma once
-/// \file Baseline (b) of issue 6: VLS-1 flown with a hand-written, flat right-hand side -- the lower bound for what
+/// \file Speed baseline (b): VLS-1 flown with a hand-written, flat right-hand side -- the lower bound for what
 /// lvtraj's fully inlined `simulate::phase_rhs<dynamics::planet_fixed, ...>` can cost.
 ///
 /// Same physics as lvtraj, written the way a careful C programmer would: plain functions on `const double*`, the

@@ -1,5 +1,5 @@
 #pragma once
-/// \file Baseline (c) of issue 6: VLS-1 in a run-time polymorphic, object-oriented design, the way the paper's UML
+/// \file Speed baseline (c): VLS-1 in a run-time polymorphic, object-oriented design, the way the paper's UML
 /// draws it (Mota et al. 2018, Figs. 2-3): abstract Atmosphere, Engine, Aerodynamics, Stage, Steering and Formulation
 /// classes with virtual methods, owned through std::unique_ptr; the vehicle a std::vector<std::unique_ptr<Stage>>
 /// (a coast is a Stage without an engine); the formulation chosen at run time by name; the state a

@@ -1,4 +1,4 @@
-// Monte Carlo dispersion campaign on VLS-Alfa (issue 14), on the type-list vehicle (vehicles/vls_alfa.hpp): each
+// Monte Carlo dispersion campaign on VLS-Alfa, on the type-list vehicle (vehicles/vls_alfa.hpp): each
 // sample disperses the vehicle, its atmosphere and its lift-off and pitch-over, flies the atmospheric ascent on the
 // nominal pitch program open-loop and re-targets the upper stage to the same 500 km orbit
 // (dispersion/retarget.hpp); the flight performance reserve is the nominal margin minus the margin's (1 - p)

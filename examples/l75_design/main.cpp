@@ -1,4 +1,4 @@
-// VLS-Alfa's upper stage designed for maximum payload to the paper's 500 km circular orbit (issue 13, section 4):
+// VLS-Alfa's upper stage designed for maximum payload to the paper's 500 km circular orbit:
 // chamber pressure, mixture ratio, area ratio, vacuum thrust and propellant load -> components (CEA
 // thermochemistry, chamber, gas-generator cycle, tanks, mass-estimating relations) -> the restartable stage ->
 // VLS-Alfa -> the direct method's optimal trajectory -> payload. Outer loop: the parallel particle swarm, then the
@@ -26,7 +26,7 @@ using design::upper_stage_design_problem;
 using vec = design::design_vector;
 using clock_type = std::chrono::steady_clock;
 
-const char* description = "VLS-Alfa's L75-class upper stage designed for maximum payload (issue 13, section 4)";
+const char* description = "VLS-Alfa's L75-class upper stage designed for maximum payload";
 const char* keys =
     "--set keys: threads, seed, swarm, iterations, gradient_iterations (integers), grid (points per axis),\n"
     "  calibrated (1, the default: the designed masses scaled so the L75 from components weighs the paper's 1022.5 kg;\n"

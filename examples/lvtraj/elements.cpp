@@ -1,5 +1,5 @@
 // `lvtraj optimise DECK` for a fixed payload to all five elements of an orbit (mission.target.type "keplerian",
-// mission.objective "maximum_final_mass", steering "angle_table"): the shape of tests/mission/gto_test.cpp (issue 9's
+// mission.objective "maximum_final_mass", steering "angle_table"): the shape of tests/mission/gto_test.cpp (the
 // transfer-orbit benchmark), x = [launch delay (s), the table's pitch and yaw nodes (deg), the last burn's cut-off (s)].
 // One problem instantiation (~15 s of compile).
 #include <lvtraj/mission/problem.hpp>

@@ -1,4 +1,4 @@
-// Issue 6: the design promises "no heap allocation inside a flight without dense output" (README, Design;
+// The design promises "no heap allocation inside a flight without dense output" (README, Design;
 // simulate/fly.hpp). This executable replaces the global operator new/delete with counting versions and checks
 // that a VLS-1 flight (every formulation) and one evaluate() of the direct method's problem allocate nothing.
 #include <gtest/gtest.h>
@@ -112,7 +112,7 @@ TYPED_TEST(FlightAllocation, FlyWithoutDenseOutputAllocatesNothing) {
   };
   const long long first = allocations_in(fly);   // set-up: anything the first call in the process needs
   const long long second = allocations_in(fly);  // a flight
-  // a whole flight was counted: 96-110 steps at rtol 1e-9 (102-118 before issue 12's step control)
+  // a whole flight was counted: 96-110 steps at rtol 1e-9 (102-118 under odeint's step control)
   EXPECT_GT(steps, 90u);
   EXPECT_EQ(second, 0) << "a second VLS-1 flight without dense output allocated " << second << " times";
   EXPECT_EQ(first, 0) << "even the first flight in the process should allocate nothing (got " << first << ")";
@@ -120,7 +120,7 @@ TYPED_TEST(FlightAllocation, FlyWithoutDenseOutputAllocatesNothing) {
 
 TYPED_TEST(FlightAllocation, PathPeaksAndAHeatFluxFairingAllocateNothing) {
   auto vehicle = vls1::make();
-  vehicle.payload_fairing = {150.0, 0.0, 1135.0};  // jettisoned on the heat flux (issue 9, section 6)
+  vehicle.payload_fairing = {150.0, 0.0, 1135.0};  // jettisoned on the heat flux (simulate/path.hpp)
   const auto env = vls1::environment();
   const auto pitch = vls1::paper_pitch();
   simulate::options o;

@@ -1,4 +1,4 @@
-// Issue 12: gradient_projection on a problem sized at run time (Eigen::Dynamic) allocates its workspace when the
+// gradient_projection on a problem sized at run time (Eigen::Dynamic) allocates its workspace when the
 // solver is made; solve_into() with a summary from make_summary() then makes no heap allocation at all, with the
 // finite differences run inline or on the solver's thread pool.
 #include <gtest/gtest.h>

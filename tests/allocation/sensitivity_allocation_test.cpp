@@ -1,4 +1,4 @@
-// Issue 12: the exact derivatives of a flight (the nominal flight with its step log, then the dual-number replay)
+// The exact derivatives of a flight (the nominal flight with its step log, then the dual-number replay)
 // allocate nothing once the per-thread step log is reserved (its first call).
 #include <gtest/gtest.h>
 

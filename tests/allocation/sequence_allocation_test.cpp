@@ -1,4 +1,4 @@
-// Issue 11: a deck's vehicle (vehicle::sequence, its stages in fixed-size arrays) in a deck's environment (the
+// A deck's vehicle (vehicle::sequence, its stages in fixed-size arrays) in a deck's environment (the
 // run-time atmosphere::selectable) flies without a heap allocation, as the type lists do.
 #include <gtest/gtest.h>
 

@@ -23,7 +23,7 @@ constexpr std::array<table_point, 8> published{{{0.0, 288.15, 101325.0, 1.2250},
                                                 {84.852, 186.946, 0.373384, 6.9578e-6}}};
 
 TEST(Us76, MatchesPublishedTableAtLayerBases) {
-  // 0.1 %: the bound; the table is printed to 5-6 significant digits, so agreement is ~1e-5.
+  // 0.1 %: the required bound; the table is printed to 5-6 significant digits, so agreement is ~1e-5.
   for (const auto& p : published) {
     const auto s = us76::layered(p.geopotential_km * 1000.0);
     EXPECT_NEAR(s.temperature / p.temperature, 1.0, 1e-3) << p.geopotential_km;

@@ -1,4 +1,4 @@
-// Issue 6: the benchmark's three contestants compute the same thing, so that comparing their speed is honest:
+// The benchmark's three contestants compute the same thing, so that comparing their speed is honest:
 //   (a) lvtraj's simulate::phase_rhs<dynamics::planet_fixed, us76, constant_drag_area, polynomial_pitch>,
 //   (b) the flat hand-written flat::flat_rhs (benchmarks/baselines/flat_vls1.hpp),
 //   (c) the run-time polymorphic oo::EquationsOfMotion (benchmarks/baselines/oo_vls1.hpp).
@@ -183,7 +183,7 @@ struct three_flights {
   oo::FlightResult c;
 };
 /// `like_the_baselines`: lvtraj with the baselines' step control (odeint's own, steps across the atmosphere's kinks,
-/// the start-up chart left at 5 m/s), as before issue 12; otherwise lvtraj's defaults.
+/// the start-up chart left at 5 m/s); otherwise lvtraj's defaults.
 three_flights fly_all(double t0, double tol, bool like_the_baselines = false) {
   const auto env = vls1::environment();
   const auto pitch = vls1::paper_pitch();
@@ -249,8 +249,8 @@ TEST(Baselines, FullFlightsFromTheCommonStartAgree) {
 // the integration error, a few percent more or fewer right-hand sides. BENCHMARKS.md compares per flight and per
 // right-hand side. The integration error is measured against the flight at rtol 1e-13: a controller that keeps each
 // accepted step's local error below rtol |x| has a global error of at most their sum, ~120 steps x 1e-9 = 1.2e-7
-// relative (measured after issue 12's Cartesian kinematics moved the common start by roundoff: lvtraj 2.7e-8, 18 cm,
-// the flat baseline 8.4e-9; they agreed to ~1 cm before by the chance of similar step sequences), so each lies within
+// relative (measured: lvtraj 2.7e-8, 18 cm, the flat baseline 8.4e-9; the two may agree far better than that by the
+// chance of similar step sequences, but need not), so each lies within
 // it of the reference and the two within twice it of each other.
 TEST(Baselines, AtTheBenchmarkToleranceTheWorkIsComparable) {
   const auto f = fly_all(baselines::common_start_time, 1e-9, true);

@@ -1,4 +1,4 @@
-// Issue 10's random-vehicle campaign: VLS-1-like vehicles with random data (absurd ones included), random sites
+// The random-vehicle campaign: VLS-1-like vehicles with random data (absurd ones included), random sites
 // (the equator among them) and random pitch programs, each flown in the three formulations. Checked: no crash, no
 // hang (a wall-clock bound per flight), no NaN behind `ok`, bounded samples, and the three formulations agree on
 // the status and on the states at every event. LVTRAJ_CAMPAIGN_VEHICLES=N flies N vehicles instead of 3000.

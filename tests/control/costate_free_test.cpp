@@ -67,7 +67,7 @@ TEST(CostateFreeLaw, MatchesTheFullCostateEquationsOnABurnCoastBurnArc) {
     const auto& ev = res.events()[k + 1];
     const double beta_law = ev.state[dynamics::inertial_orbit_plane::size];
     const double beta_ref = std::atan2(y[5], y[6]);
-    // The bound: 1e-6 deg. Both integrations run at ~1e-13, so agreement is limited by the law only.
+    // The required bound: 1e-6 deg. Both integrations run at ~1e-13, so agreement is limited by the law only.
     EXPECT_NEAR(beta_law / units::deg, beta_ref / units::deg, 1e-6) << "end of arc " << k;
     EXPECT_NEAR(ev.state[dynamics::inertial_orbit_plane::r], y[0], 1e-3) << "end of arc " << k;  // same trajectory
   }

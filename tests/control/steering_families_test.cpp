@@ -1,4 +1,4 @@
-// The steering families of issue 9 (section 4) as functions: angles at known times, continuity at the nodes, the
+// The steering families as functions: angles at known times, continuity at the nodes, the
 // parameter layouts, bad input, and control::by_phase's dispatch and segment starts. Flights: steering_flight_test.
 #include <gtest/gtest.h>
 

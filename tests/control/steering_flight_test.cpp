@@ -1,4 +1,4 @@
-// The steering families of issue 9 in flight: the primer-vector law against the costate-free law in the plane, a
+// The steering families in flight: the primer-vector law against the costate-free law in the plane, a
 // yawed table changing the orbit plane alike in all three formulations, by_phase switching and starting laws at
 // sub-phase boundaries, and the existing laws flying bit-identically to the kernel before the steering context
 // carried the phase and the inertial state.
@@ -213,12 +213,12 @@ TEST(ByPhaseFlight, FliesTheHybridMethodsTwoLawsInOneFlight) {
 
 // VLS-1 under the paper's pitch program, default options, and the costate-free arc above: the final states printed
 // (%a) by the kernel on this toolchain (GCC 12, x86-64 SSE2, no FMA): first recorded at main 942735a, before the
-// steering context grew, and checked bit-identical then; recorded again after issue 10's kernel fixes (exact event
+// steering context grew, and checked bit-identical then; recorded again after the kernel's fixes (exact event
 // masses: the final masses are now exactly 440 and 800 kg; the charts at singularities), which move the last bits;
-// the Cartesian flight's again after issue 12's Cartesian kinematics (the horizontal velocity from r^2: roundoff
+// the Cartesian flight's again after the Cartesian kinematics changed (the horizontal velocity from r^2: roundoff
 // that moves its end by 1e-9 relative, 5 mm, its integration error at this tolerance; the others kept every bit).
 // A law that does not read the richer context must not change a bit. Flown with the step control they were recorded
-// under (odeint's, steps across the atmosphere's kinks, the start-up chart left at 5 m/s): issue 12's default step
+// under (odeint's, steps across the atmosphere's kinks, the start-up chart left at 5 m/s): the default step
 // control takes other steps.
 simulate::options recorded_step_control() {
   simulate::options o;

@@ -23,7 +23,7 @@ endif()
 # `lvtraj optimise` on the paper decks gives the dedicated examples' optima (README: VLS-1 271.55 kg, coast
 # 324.01 s, reading (b); Ariane 5 18 379.5 kg with the knot at booster separation; VLS-Alfa by the hybrid method:
 # direct 163.37 kg, margin 0.216 kg, modes (i) 163.60 and (ii) 163.59 kg, as examples/vls_alfa prints them); a shape
-# not supported yet is refused by its JSON path. Issue 12's step control moved two last digits: VLS-1's beta1 74.21
+# not supported yet is refused by its JSON path. The PI step control moved two last digits: VLS-1's beta1 74.21
 # -> 74.22 deg (74.2123 -> 74.2207 along the flat (beta, coast) ridge, payload equal to 6e-6 kg; an earlier build
 # of main gave 74.22 too at rtol 1e-11 and 1e-12) and VLS-Alfa's margin 0.217 -> 0.216 kg.
 if(TARGET lvtraj_command)
@@ -106,7 +106,7 @@ endif()
 # to its measured figure and injects into its orbit (optimise_figures.cmake: JSON values within bounds). Measured:
 # the GTO demonstrator's final mass 6790.44 kg (margin 1290.44 kg) to 250 x 35786 km, 6 deg, RAAN 200 deg, argument
 # of perigee 130 deg; Ariane 5 to the 800 km, 98.603 deg sun-synchronous orbit 6424.29 kg; to 260 km, 51.6 deg
-# 16076.05 kg. The two Ariane 5 solves ended `stalled` at the flights' noise floor before issue 12's step control
+# 16076.05 kg. The two Ariane 5 solves ended `stalled` at the flights' noise floor under odeint's step control
 # (restarted from their end they stalled at once, at the same payload to 0.01 kg); they now converge, to the same
 # figures.
 # Tolerances: the figures move with the flights' integration noise by ~0.01 kg (the solver's noise floor on the
@@ -170,7 +170,7 @@ path_constraints.dynamic_pressure_Pa.multiplier:1:10000;injected_orbit.perigee_a
     "820 +271\\.79 +converged.*3 point\\(s\\) in")
   # An elliptic target on the direct method's shape (examples/lvtraj/elliptic.cpp): VLS-1's deck to 300 x 800 km,
   # injected at perigee. Measured 307.15 kg (35.6 kg more than the 500 km circle: a lower injection, the apogee raised
-  # by the injection speed), 15 iterations, as issue 9 measured it with the type-list vehicle (307.15 kg). Tolerances
+  # by the injection speed), 15 iterations, as measured with the type-list vehicle (307.15 kg). Tolerances
   # as for the path constraints below (0.1 kg: ten times the payload noise); 10 m of perigee and apogee: the
   # residuals' constraint tolerance (1e-5 of 1 km / 10 m/s; 1e-4 m/s of speed at perigee is ~0.4 m of apogee).
   lvtraj_optimise_figures_with(vls1_elliptic vls1 "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800}"

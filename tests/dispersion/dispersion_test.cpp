@@ -1,4 +1,4 @@
-// Issue 14's campaign machinery: the counter-based generator against its published known answers, the
+// The dispersion campaign machinery: the counter-based generator against its published known answers, the
 // distributions' moments, the dispersed atmosphere, and a toy campaign whose output is linear in its dispersions:
 // its mean and sd against the analytic ones, its records bit-identical for any thread count and after a resume
 // from a checkpoint cut short, and failing samples recorded with their status while the campaign goes on.

@@ -39,7 +39,7 @@ void check_coast_conserves() {
   const auto& c0 = ic.state;
   const auto& c1 = res.final_inertial;
   const double h0 = c0.position.cross(c0.velocity).norm(), h1 = c1.position.cross(c1.velocity).norm();
-  // The bound: energy and angular momentum conserved to 1e-10 relative over 10 orbits.
+  // The required bound: energy and angular momentum conserved to 1e-10 relative over 10 orbits.
   EXPECT_NEAR(energy(c1, env.planet.mu()) / energy(c0, env.planet.mu()), 1.0, 1e-10) << F::name;
   EXPECT_NEAR(h1 / h0, 1.0, 1e-10) << F::name;
   const auto el = dynamics::elements_of(c1, env.planet);
@@ -69,7 +69,7 @@ void check_rocket_equation() {
   const double m0 = prop + dry + payload, m1 = dry + payload;
   const double expected = earth::standard_gravity * isp * std::log(m0 / m1);
   const auto& burnout = res.events()[1].inertial;
-  // 1e-9 relative, the bound (integration error ~1e-12, geometry ~3e-12).
+  // 1e-9 relative, the required bound (integration error ~1e-12, geometry ~3e-12).
   EXPECT_NEAR((burnout.velocity.norm() - v0) / expected, 1.0, 1e-9) << F::name;
   EXPECT_NEAR(burnout.mass, m1, 1e-9);
 }

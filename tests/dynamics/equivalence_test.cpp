@@ -20,7 +20,7 @@ auto fly_vls1(double min_horizontal_speed = 5.0) {
 }
 
 // VLS-1 (Table 5) under one physical steering law (pitch above the local horizontal in the orbit plane), flown in
-// all three formulations. The bounds are the issue's: 1 m and 1 mm/s at every event, at rtol 1e-10.
+// all three formulations. The required bounds: 1 m and 1 mm/s at every event, at rtol 1e-10.
 TEST(FormulationEquivalence, Vls1EventsAgreeInInertialSpace) {
   const auto ref = fly_vls1<dynamics::cartesian>();
   const auto first = fly_vls1<dynamics::inertial_orbit_plane>();

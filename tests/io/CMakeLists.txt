@@ -16,7 +16,7 @@ target_link_libraries(test_outputs PRIVATE lvtraj::lvtraj GTest::gtest_main nloh
 gtest_discover_tests(test_outputs DISCOVERY_MODE PRE_TEST
                      PROPERTIES FIXTURES_REQUIRED example_outputs ENVIRONMENT LVTRAJ_EXAMPLE_OUTPUT=${_out})
 
-# Every example's command line fed bad input (issue 10): exit codes, messages, previous outputs untouched.
+# Every example's command line fed bad input: exit codes, messages, previous outputs untouched.
 add_executable(test_bad_input_cli bad_input_cli_test.cpp)
 target_link_libraries(test_bad_input_cli PRIVATE GTest::gtest_main)
 target_compile_definitions(test_bad_input_cli PRIVATE LVTRAJ_VLS1_EXE="$<TARGET_FILE:vls1>"

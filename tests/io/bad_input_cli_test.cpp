@@ -1,5 +1,5 @@
-// Every example's command line, fed bad input (issue 10, defects 4, 5, 7, 10 and 12): each case checks the exit
-// code, the message, and that the previous outputs in the output directory are byte-identical afterwards (no file
+// Every example's command line, fed bad input (reliability defects 4, 5, 7, 10 and 12): each case checks the
+// exit code, the message, and that the previous outputs in the output directory are byte-identical afterwards (no file
 // changed, none added or removed: no temporary left behind). The examples run as child processes, without a shell.
 #include <gtest/gtest.h>
 
@@ -272,7 +272,7 @@ TEST_F(BadInput, VlsAlfaIntegersAreIntegers) {
     check(ex, c);
 }
 
-// The design study's keys (issue 13): integers and the calibration switch named as typed, before any inner solve.
+// The design study's keys: integers and the calibration switch named as typed, before any inner solve.
 TEST_F(BadInput, L75DesignKeysAreNamedAsTyped) {
   const example ex{"l75_design", LVTRAJ_L75_DESIGN_EXE,
                    {"l75_design.json", "l75_payload_vs_propellant.csv", "l75_payload_grid.csv"}};
@@ -289,7 +289,7 @@ TEST_F(BadInput, L75DesignKeysAreNamedAsTyped) {
     check(ex, c);
 }
 
-// The campaigns' flags (issue 14): examples/dispersions and `lvtraj dispersions DECK` refuse a sample count, chunk,
+// The campaigns' flags: examples/dispersions and `lvtraj dispersions DECK` refuse a sample count, chunk,
 // thread count or seed that is not a valid integer, by the flag's name and value, before any work (no nominal
 // solve, no checkpoint: the output directory is untouched).
 const std::vector<example>& campaigns() {

@@ -1,4 +1,4 @@
-// io::staged_outputs and the path checks (issue 10, defect 5): files appear together under their final names only
+// io::staged_outputs and the path checks (reliability defect 5): files appear together under their final names only
 // on commit(); a failed write names its file; an abandoned set leaves the old files and no temporary behind.
 #include <gtest/gtest.h>
 

@@ -108,7 +108,7 @@ void expect_transfer_orbit_optima_agree() {
   // The solver's constraint tolerance is 1e-5 of the 10 m/s scale (1e-4 m/s per residual); 1e-3 m/s leaves a
   // factor of ten for the scaled norm versus each component (as gto_test.cpp's 5-node solve).
   for (const double r : ad.residuals) EXPECT_LT(std::abs(r), 1e-3);
-  EXPECT_NEAR(ad.f, fd.f, 0.01);  // the 0.01 kg of mass spent
+  EXPECT_NEAR(ad.f, fd.f, 0.01);  // the required 0.01 kg of mass spent
 }
 
 }  // namespace lvtraj::derivative_checks

@@ -37,7 +37,7 @@ typename problem<F>::variables paper_start() {
 }
 
 void expect_injected(const std::array<double, 3>& res) {
-  // The acceptance bounds.
+  // The acceptance bounds.
   EXPECT_LT(std::abs(res[0]), 10.0);
   EXPECT_LT(std::abs(res[1]), 0.01);
   EXPECT_LT(std::abs(res[2]), 0.01);
@@ -50,7 +50,7 @@ TEST(DirectMethod, BothFormulationsInjectAndAgree) {
   ASSERT_TRUE(r2.converged()) << r2.summary.message();
   expect_injected(r1.residuals);
   expect_injected(r2.residuals);
-  EXPECT_NEAR(r2.payload / r1.payload, 1.0, 1e-3);  // the 0.1 %
+  EXPECT_NEAR(r2.payload / r1.payload, 1.0, 1e-3);  // the required 0.1 %
   // Reading (b) is within 3 % of the paper's 270.5 kg.
   EXPECT_NEAR(r1.payload / vls1::paper_payload, 1.0, 0.03);
   // A higher orbit costs payload; a faster injection too (the multipliers' signs).
@@ -64,7 +64,7 @@ TEST(DirectMethod, SamePayloadFromThreeStartingPoints) {
   const auto b = mission::maximise_payload(p, start<first>(200, 300, 60, 25, 0));
   const auto c = mission::maximise_payload(p, start<first>(350, 400, 80, 35, -3));
   ASSERT_TRUE(a.converged() && b.converged() && c.converged());
-  EXPECT_NEAR(b.payload, a.payload, 0.1);  // the 0.1 kg
+  EXPECT_NEAR(b.payload, a.payload, 0.1);  // the required 0.1 kg
   EXPECT_NEAR(c.payload, a.payload, 0.1);
 }
 
@@ -72,7 +72,7 @@ TEST(DirectMethod, PayloadIsConvergedInTheIntegrationTolerance) {
   const auto fine = mission::maximise_payload(make_problem<first>(vls1::reading::pressure_thrust, 1e-10), paper_start<first>());
   const auto coarse = mission::maximise_payload(make_problem<first>(vls1::reading::pressure_thrust, 1e-8), paper_start<first>());
   ASSERT_TRUE(fine.converged() && coarse.converged());
-  EXPECT_NEAR(coarse.payload, fine.payload, 0.01);  // the 0.01 kg from rtol 1e-8 to 1e-10
+  EXPECT_NEAR(coarse.payload, fine.payload, 0.01);  // the required 0.01 kg from rtol 1e-8 to 1e-10
 }
 
 TEST(DirectMethod, ReadingBFliesThePapersParametersOntoTable1) {
@@ -82,7 +82,7 @@ TEST(DirectMethod, ReadingBFliesThePapersParametersOntoTable1) {
   const std::array<double, 6> table1_h_km{0.0, 23.5, 75.4, 154.5, 498.1, 499.8};
   for (std::size_t k = 0; k < 6; ++k) {
     const double h_km = (f.events()[k].inertial.position.norm() - earth::wgs84::equatorial_radius) / 1000.0;
-    EXPECT_NEAR(h_km, table1_h_km[k], 2.0) << "event " << k;  // the 2 km
+    EXPECT_NEAR(h_km, table1_h_km[k], 2.0) << "event " << k;  // the required 2 km
   }
   // Reading (a) (the table as printed) misses the orbit by ~100 km with the same parameters.
   const auto fa = make_problem<first>(vls1::reading::as_printed).fly(paper_start<first>());
@@ -95,7 +95,7 @@ TEST(DirectMethod, Beta3HeldAtThePapersValueGivesThePapersCoast) {
   const auto r = mission::maximise_payload(make_problem<first>(vls1::reading::pressure_thrust, 1e-10, b), paper_start<first>());
   ASSERT_TRUE(r.converged()) << r.summary.message();
   expect_injected(r.residuals);
-  EXPECT_NEAR(r.coast, 347.71, 5.0);  // the 5 s
+  EXPECT_NEAR(r.coast, 347.71, 5.0);  // the required 5 s
   EXPECT_DOUBLE_EQ(r.beta[2], -0.08 * deg);
 }
 

@@ -1,4 +1,4 @@
-// Issue 9's benchmark mission: a two-stage vehicle with ground-lit and air-lit strap-ons (vehicles/gto_demo.hpp)
+// The transfer-orbit mission: a two-stage vehicle with ground-lit and air-lit strap-ons (vehicles/gto_demo.hpp)
 // from Kourou to a 250 x 35786 km, 6 deg transfer orbit with all five elements given, maximum final mass with a
 // fixed payload, optimised from a crude start (straight-line pitch, no yaw, upper stage burnt to depletion).
 #include <gtest/gtest.h>
@@ -35,7 +35,7 @@ TEST(GtoDemo, AllFiveElementsFromACrudeStart) {
   for (const double r : s.residuals) EXPECT_LT(std::abs(r), 1e-3);
   const auto& e = s.injected;
   // 1e-3 m/s of angular momentum / eccentricity residual is ~ 1 m of perigee and ~ 30 m of apogee radius and
-  // ~1e-7 rad of the angles: the issue's 1 km and 0.01 deg are far looser than what the residuals allow.
+  // ~1e-7 rad of the angles: the required 1 km and 0.01 deg are far looser than what the residuals allow.
   EXPECT_NEAR(e.perigee_altitude, gto::perigee_altitude, 1e3);
   EXPECT_NEAR(e.apogee_altitude, gto::apogee_altitude, 1e3);
   EXPECT_NEAR(e.inclination / deg, 6.0, 0.01);
@@ -60,7 +60,7 @@ TEST(GtoDemo, AllFiveElementsFromACrudeStart) {
               e.raan / deg, e.arg_perigee / deg, e.true_anomaly / deg, s.x[0], margin);
 }
 
-// Issue 12's 19-or-more-variable problem: the same mission steered by the 9-node table (20 variables). Its exact
+// A problem of 19 or more variables: the same mission steered by the 9-node table (20 variables). Its exact
 // gradient and Jacobian against fourth-order central differences at rtol 1e-12, 1e-5 relative on every component
 // (central_differences.hpp: what is left of 1e-5 is the differences' truncation and the flights' noise over h, as
 // for the 5-node table in sensitivity_test.cpp). Measured: at most 1.2e-8 (d e.Q / d the first yaw node), apart
@@ -69,7 +69,7 @@ TEST(GtoDemo, NineNodeTableExactDerivativesMatchCentralDifferences) {
   derivative_checks::expect_transfer_orbit_matches_central_differences<9>();
 }
 
-// And both gradients lead the solver from the crude start to the same optimum within the issue's 0.01 kg.
+// And both gradients lead the solver from the crude start to the same optimum within the required 0.01 kg.
 TEST(GtoDemo, NineNodeTableExactAndFiniteDifferenceOptimaAgree) { derivative_checks::expect_transfer_orbit_optima_agree<9>(); }
 
 }  // namespace

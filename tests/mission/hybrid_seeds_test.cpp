@@ -1,5 +1,5 @@
-// Issue 10, defect 8: the hybrid method reaches the same optimum from any PSO seed. Before the fix, 6 of 30 solves
-// with seeds 1-10 did not converge on VLS-Alfa (mode (i) at its iteration limit, or infeasible after Newton
+// Reliability defect 8: the hybrid method reaches the same optimum from any PSO seed. Without the fix, 6 of 30
+// solves with seeds 1-10 did not converge on VLS-Alfa (mode (i) at its iteration limit, or infeasible after Newton
 // shooting from a swarm best in a local minimum of ||c||), and mode (i)'s payload varied by 0.22 kg.
 #include <gtest/gtest.h>
 

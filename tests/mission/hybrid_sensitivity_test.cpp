@@ -87,7 +87,7 @@ auto deck_setup() {
   return setup_at<0>(v, deck::make_environment(d.environment), coast_phase, 163.37, 289.37, {69.93, 40.68, 42.80});
 }
 
-// Tolerance: the 1e-5 relative on every component, as tests/mission/sensitivity_test.cpp (the central
+// Tolerance: the required 1e-5 relative on every component, as tests/mission/sensitivity_test.cpp (the central
 // differences' truncation and the flights' noise at rtol 1e-12 over h are what is left of it). Measured: at most
 // 6e-7 (VLS-1, d c / d T, the cut-off).
 TEST(HybridFlightSensitivities, ModeIMatchesCentralDifferences) {

@@ -17,7 +17,7 @@ using test::vls1_case;
 using test::vls_alfa_case;
 
 void expect_injected(const std::array<double, 3>& r) {
-  EXPECT_LT(std::abs(r[0]), 10.0);  // the 10 m and 0.01 m/s
+  EXPECT_LT(std::abs(r[0]), 10.0);  // the required 10 m and 0.01 m/s
   EXPECT_LT(std::abs(r[1]), 0.01);
   EXPECT_LT(std::abs(r[2]), 0.01);
 }
@@ -33,7 +33,7 @@ TEST(HybridMethod, Vls1IsAtLeastAsGoodAsTheDirectMethodAndTheModesAgree) {
   EXPECT_GE(h.payload_depletion, 0.999 * d.direct.payload);
   // Mode (i) at the direct payload leaves a non-negative margin; its zero-margin payload is mode (ii)'s.
   EXPECT_GE(h.margin, 0.0);
-  EXPECT_NEAR(h.payload_zero_margin, h.payload_depletion, 0.5);  // the 0.5 kg
+  EXPECT_NEAR(h.payload_zero_margin, h.payload_depletion, 0.5);  // the required 0.5 kg
 }
 
 TEST(HybridMethod, VlsAlfaBothPropellantReadingsInject) {

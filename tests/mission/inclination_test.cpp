@@ -1,5 +1,5 @@
-// Launch geometry on VLS-1 (reading b, Alcantara, latitude -2.37 deg) to 500 km circular orbits (issue 9, sections
-// 2-3 and "Acceptance"): any inclination from the site latitude to retrograde by yaw steering, the launch azimuth of
+// Launch geometry on VLS-1 (reading b, Alcantara, latitude -2.37 deg) to 500 km circular orbits: any
+// inclination from the site latitude to retrograde by yaw steering, the launch azimuth of
 // an in-plane steering family against the rotating-Earth launch-azimuth formula, the gain of full yaw steering over
 // it, a flight's own orbit recovered as a full-element target, and an inclination below the site latitude.
 #include <gtest/gtest.h>
@@ -129,7 +129,7 @@ TEST(Inclination, YawSteeringReachesEveryInclinationFromTheSiteLatitudeToRetrogr
     SCOPED_TRACE(o.inclination / deg);
     // converged, or stalled at the flights' noise floor (30 deg: ||P g|| 1.4e-4 against 1e-4) on the target
     ASSERT_TRUE(o.s.at_optimum()) << o.s.summary.message();
-    EXPECT_NEAR(o.s.injected.inclination / deg, o.inclination / deg, 0.01);  // the issue's 0.01 deg
+    EXPECT_NEAR(o.s.injected.inclination / deg, o.inclination / deg, 0.01);  // the required 0.01 deg
     // The orbit itself: 1 m and 1e-6 are the constraint tolerance's 1 cm of radius and 1e-4 m/s well inside.
     EXPECT_NEAR(o.s.injected.semi_major_axis, planet.radius() + altitude, 1.0);
     EXPECT_LT(o.s.injected.eccentricity, 1e-6);
@@ -177,7 +177,7 @@ TEST(Inclination, InPlaneLaunchAzimuthFollowsTheRotatingEarthFormulaAndYawGainsP
                 inertial_azimuth(i_deg * deg, latitude) / deg, yawed.x[0], yawed.summary.iterations, wall_yawed,
                 yawed.x[0] - planar.x[0], yawed.x[10], yawed.x[6], yawed.x[7], yawed.x[8], yawed.x[9], table.s.x[0]);
     EXPECT_NEAR(planar.injected.inclination / deg, i_deg, 0.01);
-    EXPECT_NEAR(planar.x[6], az_formula / deg, 0.5);  // the issue's 0.5 deg
+    EXPECT_NEAR(planar.x[6], az_formula / deg, 0.5);  // the required 0.5 deg
     ASSERT_TRUE(yawed.converged()) << yawed.summary.message();
     EXPECT_NEAR(yawed.injected.inclination / deg, i_deg, 0.01);
     EXPECT_GE(yawed.x[0], planar.x[0] - 0.01);  // 0.01 kg: the solver's noise on the payload
@@ -203,7 +203,7 @@ TEST(Inclination, BelowTheSiteLatitudeYawFliesADogLeg) {
                 i_deg, s.x[0], s.summary.iterations, s.summary.function_evaluations, seconds_since(t0), s.x[6], s.x[7],
                 s.x[8], s.x[9]);
     ASSERT_TRUE(s.converged()) << s.summary.message();
-    EXPECT_NEAR(s.injected.inclination / deg, i_deg, 0.01);  // the issue's 0.01 deg
+    EXPECT_NEAR(s.injected.inclination / deg, i_deg, 0.01);  // the required 0.01 deg
     EXPECT_LT(s.x[0], payload);  // each step lower costs 0.3 to 4.5 kg, far beyond the solver's ~0.01 kg noise
     payload = s.x[0];
     x = s.x;
@@ -234,9 +234,9 @@ TEST(FullElements, AFlightsOwnOrbitIsRecoveredFromAPerturbedStart) {
               s.injected.eccentricity - target.eccentricity, (s.injected.inclination - target.inclination) / deg,
               std::remainder(s.injected.raan - target.raan, 2 * std::numbers::pi) / deg, wall);
   ASSERT_TRUE(s.converged()) << s.summary.message();
-  // The issue's 1 mm/s on every residual (all five are speeds: h / r_p and e v_p). Their element equivalents:
+  // The required 1 mm/s on every residual (all five are speeds: h / r_p and e v_p). Their element equivalents:
   // 1 mm/s of |h| / r_p is 2 a 1e-3 / v = 1.8 m of semi-major axis, 1.3e-7 rad of the plane's direction and 1.3e-7
-  // of eccentricity; 1 m of a is the issue's other bound.
+  // of eccentricity; 1 m of a is the other required bound.
   for (double r : s.residuals) EXPECT_LT(std::abs(r), 1e-3);
   EXPECT_LT(std::abs(s.injected.semi_major_axis - target.semi_major_axis), 1.0);
   EXPECT_LT(std::abs(s.injected.eccentricity - target.eccentricity), 1.3e-7);

@@ -1,4 +1,4 @@
-// Acceptance test of issue 9 (optimal control): in vacuum over a flat Earth in uniform gravity with a fixed thrust,
+// Acceptance test of the optimal-control steering: in vacuum over a flat Earth in uniform gravity with a fixed thrust,
 // the optimal steering is the linear tangent law (Bryson & Ho, Applied Optimal Control, 1975, sec. 2.7). A free
 // piecewise-linear pitch table must find it by itself: every node within 0.1 deg of the best linear-tangent law,
 // and both objectives equal within 1e-4 relative.
@@ -229,7 +229,7 @@ double interpolation_offset(const control::linear_tangent& law, double t, double
 
 // Tolerance: the table cannot follow the curved law exactly; its nodes sit off it by interpolation_offset, at most
 // 0.016 deg here with 20 nodes (printed). The rest is the optimiser's tolerance, which lets the nodes wander along
-// directions in which the objective is flat (measured: within 0.015 deg of the offset). 0.1 deg (issue 9) is 3.6 x
+// directions in which the objective is flat (measured: within 0.015 deg of the offset). 0.1 deg (the bound) is 3.6 x
 // the largest measured difference and far below what a wrong law shows: the guess, a linear ramp, is 10 deg off.
 // The offset grows like (sweep of tan(beta) / (N - 1))^2: the same test to 100 km (pitch 72 -> -35 deg) puts it,
 // and the measured nodes, at 0.125 deg with 20 nodes (predicted 0.054 deg with 30), so the bound needs a moderate sweep.
@@ -259,7 +259,7 @@ TEST(LinearTangent, ObjectivesAgree) {
   const double relative = std::abs(tab.f - lt.f) / std::abs(lt.f);
   std::printf("objectives: linear tangent %.5f m/s, table %.5f m/s, relative difference %.3e\n", -lt.f, -tab.f,
               relative);
-  // The acceptance bound (issue 9). Near the optimum the objective is flat in the steering: the table's node
+  // The acceptance bound. Near the optimum the objective is flat in the steering: the table's node
   // offsets (< 3e-4 rad) cost it a second-order amount, ~1e-7 at most; measured 5e-9.
   EXPECT_LT(relative, 1e-4);
 }

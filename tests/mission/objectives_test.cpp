@@ -74,7 +74,7 @@ TEST(FixedPayload, ZeroMarginPayloadIsTheMaximumPayload) {
     EXPECT_NEAR(f.final_inertial.mass, payload[k] + vls1::stage4.dry_mass + margin[k], 1e-6);  // exact mass bookkeeping
   }
   const double zero_margin = payload[1] - margin[1] * (payload[1] - payload[0]) / (margin[1] - margin[0]);
-  EXPECT_NEAR(zero_margin, d.payload, 0.1);  // the 0.1 kg
+  EXPECT_NEAR(zero_margin, d.payload, 0.1);  // the required 0.1 kg
 }
 
 TEST(MinimumTime, ReachesTheOrbitSoonerThanTheMaximumFinalMass) {
@@ -145,7 +145,7 @@ TEST(TradeFactors, AgreeWithReoptimisationWithinTwoPercent) {
   const auto& d = direct_optimum();
   const auto table = mission::payload_trade_factors(p, d);
   ASSERT_EQ(table.size(), 4u);  // four stages (the coast has none)
-  // The last stage's dry mass goes to orbit like the payload: exactly -1 kg/kg (2 %: the bound).
+  // The last stage's dry mass goes to orbit like the payload: exactly -1 kg/kg (2 %: the required bound).
   EXPECT_NEAR(table[3].per_dry_mass_kg, -1.0, 0.02);
   // Against re-optimising with the parameter changed by +-1 % (central difference of two optimisations; their
   // payloads are converged to ~1e-3 kg, ~1e-3 of the payload change).

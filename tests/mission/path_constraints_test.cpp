@@ -1,5 +1,5 @@
-// Path constraints on VLS-1 (reading b), direct method to the 500 km circle, maximum payload (issue 9, section 6
-// and "Acceptance"): a maximum-q limit at 80 % of the unconstrained optimum's peak holds within 0.5 % and costs
+// Path constraints on VLS-1 (reading b), direct method to the 500 km circle, maximum payload: a maximum-q
+// limit at 80 % of the unconstrained optimum's peak holds within 0.5 % and costs
 // payload; a q alpha limit likewise.
 //
 // VLS-1's solid motors cannot be throttled: the only way to lower its peak q is the steering. The paper's
@@ -149,7 +149,7 @@ TEST(MaximumQ, APitchTableHoldsEightyPercentAndReportsThePayloadItCosts) {
   const auto pk = peaks_of(limited, s.x, limited.flight_options());
   print("table, q <= 80 %", s, pk, wall);
   const double q = pk.dynamic_pressure.value;
-  EXPECT_LE(q, 1.005 * limit);  // the issue's 0.5 %
+  EXPECT_LE(q, 1.005 * limit);  // the required 0.5 %
   // The limit is active: without it the optimum flies 25 % above it, so the constrained optimum sits on it (to the
   // inequality tolerance, 1e-8 of the limit).
   EXPECT_GE(q, 0.995 * limit);
@@ -182,7 +182,7 @@ TEST(QAlpha, ThePolynomialPitchHoldsEightyPercentOfItsPeak) {
   ASSERT_TRUE(s.converged()) << s.summary.message();
   const auto pk = peaks_of(limited, s.x, limited.flight_options());
   print("polynomial, q alpha <= 80 %", s, pk, wall);
-  EXPECT_LE(pk.q_alpha.value, 1.005 * limit);  // the issue's 0.5 %
+  EXPECT_LE(pk.q_alpha.value, 1.005 * limit);  // the required 0.5 %
   EXPECT_GE(pk.q_alpha.value, 0.995 * limit);  // active: the free optimum is 25 % above it
   EXPECT_GT(s.summary.inequality_multipliers[0], 0.0);
   const double cost = s.f - s0.f;

@@ -1,4 +1,4 @@
-// mission::phased_program (issue 11): two steering parts chained over the sub-phases, here the paper's polynomial
+// mission::phased_program: two steering parts chained over the sub-phases, here the paper's polynomial
 // pitch (Eq. 24) from lift-off and the linear tangent law (Bryson & Ho 1975, sec. 2.7) from VLS-1's 4th-stage
 // ignition. Its layout, names, bounds and scales are its parts' in order; its law is control::by_phase switching at
 // the named sub-phase, whose polynomial pitch ends (t_bf) where the linear tangent starts, moving with the coast.

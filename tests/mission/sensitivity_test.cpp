@@ -37,7 +37,7 @@ typename vls1_problem_in<F>::variables paper_point() {
   return x;
 }
 
-// Tolerance: the 1e-5 relative on every component. What is left of it is the central differences' own
+// Tolerance: the required 1e-5 relative on every component. What is left of it is the central differences' own
 // error: the stencil's truncation (h^4 f^(5) / 30, ~1e-9 with these steps, the residuals varying on scales of
 // ~100 kg, ~100 s and ~1 rad) and the flights' noise at rtol 1e-12 (the step sequence changes with x) over h.
 // Measured: at most 6e-6 (d radial speed / d beta1; the output prints the table).
@@ -128,7 +128,7 @@ TEST(FlightSensitivities, Vls1OptimiserWithExactDerivativesFindsTheSamePayload) 
   ASSERT_TRUE(ad.converged()) << ad.summary.message();
   std::cout << "finite differences: " << fd.summary.message() << "\nexact: " << ad.summary.message() << " ("
             << ad.summary.derivative_evaluations << " derivative evaluations)\n";
-  EXPECT_NEAR(ad.payload, fd.payload, 0.01);  // the 0.01 kg
+  EXPECT_NEAR(ad.payload, fd.payload, 0.01);  // the required 0.01 kg
 }
 
 TEST(FlightSensitivities, TransferOrbitOptimiserWithExactDerivatives) {
@@ -144,7 +144,7 @@ TEST(FlightSensitivities, Vls1ConvergesBelowTheFiniteDifferenceNoiseAtRtol1e12) 
   ASSERT_TRUE(r.converged()) << r.summary.message();
   std::cout << r.summary.message() << "; payload " << r.payload << " kg; residuals " << r.residuals[0] << " m, "
             << r.residuals[1] << " m/s, " << r.residuals[2] << " m/s\n";
-  EXPECT_LT(std::abs(r.residuals[0]), 1e-3);  // the 1 mm
+  EXPECT_LT(std::abs(r.residuals[0]), 1e-3);  // the required 1 mm
   EXPECT_LT(std::abs(r.residuals[1]), 1e-6);  // and 1e-6 m/s
   EXPECT_LT(std::abs(r.residuals[2]), 1e-6);
 }

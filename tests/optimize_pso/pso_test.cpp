@@ -257,7 +257,7 @@ TEST(ParticleSwarm, ImpossibleConstraintIsInfeasible) {
   EXPECT_NEAR(s.x[0], 0.0, 1e-4);
 }
 
-// Issue 10, defect 8: stagnation used to be counted only after the epsilon schedule (T_c = 0.2 max_iterations),
+// Reliability defect 8: stagnation used to be counted only after the epsilon schedule (T_c = 0.2 max_iterations),
 // so max_iterations = 1e9 ran 2e8 iterations before the first count. Now every run whose swarm settles ends
 // by stagnation, with a status that says whether it found a feasible point.
 TEST(ParticleSwarm, HugeIterationBudgetEndsByStagnationWhenNothingIsFeasible) {

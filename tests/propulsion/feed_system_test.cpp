@@ -29,7 +29,7 @@ TEST(GasGenerator, PowerBalanceIsClosedAndTheGeneratorFlowLowersTheIsp) {
   const auto d = lvtraj_test::l75_stage();
   const auto chamber = design_thrust_chamber(ethanol(), d.chamber);
   const auto e = d.cycle.close(chamber);
-  // The issue asks for 1e-8; the balance is linear in mdot_gg and solved in closed form, so only rounding is left.
+  // The requirement is 1e-8; the balance is linear in mdot_gg and solved in closed form, so only rounding is left.
   EXPECT_LT(std::abs(e.residual()), 1e-12);
   const double dp = 1.3 * 60e5 - 3e5;
   const double by_hand = e.oxidiser_mass_flow * dp / (1141.0 * 0.65) + e.fuel_mass_flow * dp / (789.0 * 0.60);
@@ -80,7 +80,7 @@ TEST(StagedCombustion, DischargePressureClosesTheBalanceAndNothingIsDumped) {
   d.thrust_coefficient_efficiency = 0.98;
   const auto chamber = design_thrust_chamber(thermochemistry(cea::lox_lh2), d);
   const auto e = rs25_like_cycle(1000.0).close(chamber);
-  // The issue's bound is 1e-8; the bisection stops at 1e-12 of the pump power.
+  // The required bound is 1e-8; the bisection stops at 1e-12 of the pump power.
   EXPECT_LT(std::abs(e.residual()), 1e-12);
   EXPECT_GT(e.pump_discharge_pressure, 1.2 * 1.2 * 206.4e5);  // above the preburner and the injector
   EXPECT_NEAR(e.turbine_pressure_ratio, e.pump_discharge_pressure / (1.2 * 1.2 * 206.4e5), 1e-12);

@@ -1,5 +1,5 @@
 #pragma once
-// An L75-class LOX/ethanol gas-generator upper stage (VLS-Alfa's, issue 13 §4): the design problem's base
+// An L75-class LOX/ethanol gas-generator upper stage (VLS-Alfa's): the design problem's base
 // (include/lvtraj/design/l75.hpp).
 #include "lvtraj/design/l75.hpp"
 

@@ -127,7 +127,7 @@ TEST(ThrustChamber, PublishedEnginesWithinThreePercent) {
                   t.exit_pressure / sea_level_pressure);
     else
       std::printf("- (separated) | %.3f |\n", t.exit_pressure / sea_level_pressure);
-    // The acceptance bound: within 3 % of the published values.
+    // The acceptance bound: within 3 % of the published values.
     EXPECT_NEAR(vac / p.isp_vac, 1.0, 0.03) << p.name << ": " << p.source;
     if (p.isp_sl > 0) {
       EXPECT_NEAR(sl / p.isp_sl, 1.0, 0.03) << p.name << ": " << p.source;

@@ -30,7 +30,7 @@ TEST(LiquidStage, FromComponentsFliesTheRocketEquation) {
   const double m0 = s.stage.mass() + payload, m1 = s.dry_mass() + payload;
   const double expected = earth::standard_gravity * s.engine.vacuum_isp() * std::log(m0 / m1);
   const auto& burnout = res.events()[1].inertial;
-  // 1e-9 relative, the bound (integration ~1e-12, geometry ~1e-11)
+  // 1e-9 relative, the required bound (integration ~1e-12, geometry ~1e-11)
   EXPECT_NEAR((burnout.velocity.norm() - v0) / expected, 1.0, 1e-9);
   EXPECT_NEAR(burnout.mass, m1, 1e-9);
 }

@@ -60,7 +60,7 @@ TEST(Thermochemistry, AgreesWithCeaAtRandomOffGridPoints) {
       }
       std::printf("%-12s %-8s worst relative error: Tc %.2e  c* %.2e  Isp_vac %.2e  M %.2e  gamma %.2e  Pc/Pe %.2e\n",
                   table->name, to_string(th.mode()), worst_tc, worst_cstar, worst_isp, worst_m, worst_gamma, worst_pe);
-      // The acceptance bound: vacuum Isp, c* and Tc within 0.5 % of CEA.
+      // The acceptance bound: vacuum Isp, c* and Tc within 0.5 % of CEA.
       EXPECT_LT(worst_tc, 5e-3) << table->name;
       EXPECT_LT(worst_cstar, 5e-3) << table->name;
       EXPECT_LT(worst_isp, 5e-3) << table->name;

@@ -1,4 +1,4 @@
-// Issue 10, defect 2: the direct method from a launch site on the equator, in the 1st formulation (its orbit
+// Reliability defect 2: the direct method from a launch site on the equator, in the 1st formulation (its orbit
 // plane is singular there: the flight stays in the exact Cartesian start-up chart).
 #include <gtest/gtest.h>
 
@@ -30,10 +30,10 @@ TEST(EquatorialSite, DirectMethodConvergesInBothFormulationsToOnePayload) {
     const auto second = maximise_from<dynamics::planet_fixed>(lat_deg);
     ASSERT_TRUE(first.converged()) << lat_deg << ": " << first.summary.message();
     ASSERT_TRUE(second.converged()) << lat_deg << ": " << second.summary.message();
-    // The planet-fixed formulation's 271.64 kg (the issue's); the formulations agree to the direct tests' 0.1 %.
+    // The planet-fixed formulation's 271.64 kg (the required figure); the formulations agree to the direct tests' 0.1 %.
     EXPECT_NEAR(second.payload, 271.64, 0.01) << lat_deg;  // 0.01 kg: the optimum's stated precision
     EXPECT_NEAR(first.payload / second.payload, 1.0, 1e-3) << lat_deg;
-    // The issue's acceptance bounds on the injection residuals: 10 m, 0.01 m/s.
+    // The acceptance bounds on the injection residuals: 10 m, 0.01 m/s.
     EXPECT_LT(std::abs(first.residuals[0]), 10.0);
     EXPECT_LT(std::abs(first.residuals[1]), 0.01);
     EXPECT_LT(std::abs(first.residuals[2]), 0.01);

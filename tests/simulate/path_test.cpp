@@ -1,4 +1,4 @@
-// Issue 9, section 6 (kernel side): the peaks of the path quantities found between steps, and a fairing jettisoned
+// Path constraints, the kernel side: the peaks of the path quantities found between steps, and a fairing jettisoned
 // on the free-molecular heat flux (simulate/path.hpp, vehicle/vehicle.hpp).
 #include <gtest/gtest.h>
 

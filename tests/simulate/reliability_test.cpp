@@ -1,4 +1,4 @@
-// Issue 10, the simulation kernel's defects: each test failed before its fix.
+// The simulation kernel's reliability defects, one numbered section each: each test fails without its fix.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,7 +62,7 @@ TEST(DenseOutput, DefaultLimitsBoundAnyFlight) {
   simulate::options few;
   few.max_steps = 20'000;
   EXPECT_EQ(fly<second>(vls1_then_coast(1e300), few).status, simulate::status::step_limit);
-  // A 1e9 s first stage (the issue's stage1.burn_time_s=1e9: thrust/weight 1e-7) sinks into the pad at once.
+  // A 1e9 s first stage (stage1.burn_time_s=1e9 as reported: thrust/weight 1e-7) sinks into the pad at once.
   vehicle::table_row slow = vls1::stage1;
   slow.burn_time = 1e9;
   const auto v = vehicle::make_vehicle(100.0, vehicle::burn<vehicle::solid_stage>{vehicle::make_stage<propulsion::solid_motor>(slow)});
@@ -256,7 +256,7 @@ void expect_mass_conserved_for_burn_time(double burn_time) {
 }
 
 TEST(MassConservation, ExactAtEveryEventForTinyAndOrdinaryBurns) {
-  // 6e-11 s (the issue's: 820 kg at 1.4e13 kg/s land on a t_end whose roundoff is ~1e-4 of the burn), then 1e-6 s,
+  // 6e-11 s (the reported case: 820 kg at 1.4e13 kg/s land on a t_end whose roundoff is ~1e-4 of the burn), then 1e-6 s,
   // 1 s and the table's 74.546 s.
   for (const double tb : {6e-11, 1e-6, 1.0, vls1::stage4.burn_time}) {
     expect_mass_conserved_for_burn_time<first>(tb);

@@ -1,6 +1,6 @@
-// Issue 12, section 3: the step control of a flight (simulate/step_control.hpp, simulate/fly.hpp): the PI
+// The step control of a flight (simulate/step_control.hpp, simulate/fly.hpp): the PI
 // controller's formula, US76's kink altitudes, and what landing steps on them does to a flight's accuracy and
-// smoothness (BENCHMARKS.md, issue 12).
+// smoothness (BENCHMARKS.md, step control).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,8 +83,8 @@ void expect_accurate_at_1e9() {
   const auto ref = fly_vls1<dynamics::cartesian>(1e-12);  // ~1e-6 m from the converged flight
   const auto res = fly_vls1<F>(1e-9);
   ASSERT_TRUE(ref.ok() && res.ok());
-  // Measured 0.2-2.5 mm and 2-5e-6 m/s (4-10 cm and 4e-5 to 2e-4 m/s when the steps straddled the kinks, as
-  // before issue 12): 1 cm and 2e-5 m/s.
+  // Measured 0.2-2.5 mm and 2-5e-6 m/s (4-10 cm and 4e-5 to 2e-4 m/s when the steps straddle the kinks under
+  // odeint's control): 1 cm and 2e-5 m/s.
   EXPECT_LT((res.final_inertial.position - ref.final_inertial.position).norm(), 1e-2) << F::name;
   EXPECT_LT((res.final_inertial.velocity - ref.final_inertial.velocity).norm(), 2e-5) << F::name;
 }
@@ -97,8 +97,8 @@ TEST(StepControl, Vls1AtRtol1e9IsWithin1cmOfTheConvergedFlight) {
 template <class F>
 void expect_smooth_in_the_payload() {
   // The injection radius over the payload at the tests' rtol 1e-10: its second difference over 0.01 kg bounds the
-  // noise central differences see. Measured at most 1.7e-5 m; 1.5-1.7 cm before issue 12 (the step sequence jumped
-  // at the kinks): 1e-4 m.
+  // noise central differences see. Measured at most 1.7e-5 m; 1.5-1.7 cm with steps across the kinks (the step
+  // sequence jumps there): 1e-4 m.
   constexpr double dm = 0.01;
   for (int k = -2; k <= 2; ++k) {
     const double m = vls1::paper_payload + 0.1 * k;

@@ -1,5 +1,5 @@
 #pragma once
-/// \file Piecewise-linear pitch AND yaw tables with free values at the nodes (issue 9, section 4): pitch beta(t) and
+/// \file Piecewise-linear pitch AND yaw tables with free values at the nodes: pitch beta(t) and
 /// yaw delta(t) interpolated linearly between N nodes (time since lift-off), held at the end values. The generalisation
 /// of control::pitch_table<N> (one yaw) to a yaw per node, so that the steering turns the launch azimuth and the
 /// orbit plane (dynamics/forces.hpp: delta is out of the instantaneous orbit plane).

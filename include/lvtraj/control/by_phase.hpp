@@ -1,5 +1,5 @@
 #pragma once
-/// \file Chaining steering laws across phases (issue 9, section 4): `by_phase<LawA, LawB, ...>` flies law j from the
+/// \file Chaining steering laws across phases: `by_phase<LawA, LawB, ...>` flies law j from the
 /// sub-phase `first[j]` (the running sub-phase index of steering_context::phase, as simulate::initial_condition
 /// counts them) up to the sub-phase before `first[j + 1]`, so any family flies any phase. first[0] must be 0 and the
 /// firsts strictly increasing.

@@ -1,5 +1,5 @@
 #pragma once
-/// \file The linear tangent law (issue 9, section 4): the optimal thrust direction in vacuum over a flat Earth in
+/// \file The linear tangent law: the optimal thrust direction in vacuum over a flat Earth in
 /// uniform gravity with the final position and velocity partly free (Bryson & Ho, Applied Optimal Control, 1975,
 /// sec. 2.7):
 ///

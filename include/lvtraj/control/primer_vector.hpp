@@ -1,5 +1,5 @@
 #pragma once
-/// \file The primer-vector law for vacuum arcs in 3-D (issue 9, section 4; Lawden, Optimal Trajectories for Space
+/// \file The primer-vector law for vacuum arcs in 3-D (Lawden, Optimal Trajectories for Space
 /// Navigation, 1963): the optimal thrust points along the primer vector p = lambda_v (the velocity costate), which
 /// in point-mass gravity obeys, on burn and coast arcs alike,
 ///

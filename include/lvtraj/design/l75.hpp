@@ -1,5 +1,5 @@
 #pragma once
-/// \file The base design of VLS-Alfa's upper stage (issue 13, section 4), light to include (no trajectory).
+/// \file The base design of VLS-Alfa's upper stage, light to include (no trajectory).
 #include "lvtraj/propulsion/cea_lox_ethanol.hpp"
 #include "lvtraj/vehicle/stage_design.hpp"
 

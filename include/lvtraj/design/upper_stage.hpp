@@ -1,5 +1,5 @@
 #pragma once
-/// \file Design optimisation coupled to the trajectory (issue 13, section 3), on VLS-Alfa's upper stage:
+/// \file Design optimisation coupled to the trajectory, on VLS-Alfa's upper stage:
 ///
 ///     design p = (Pc, MR, eps, F_vac, m_prop) -> components -> stage (vehicle::design_liquid_stage)
 ///              -> VLS-Alfa with that restartable upper stage -> the inner optimal trajectory (the direct method,

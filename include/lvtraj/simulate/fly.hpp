@@ -12,7 +12,7 @@
 /// The flight stops with a status on ground impact, a non-finite state, a collapsed step, the step limit or the
 /// sample limit.
 ///
-/// Step control (issue 12): the step size comes from options.controller (the PI controller of
+/// Step control: the step size comes from options.controller (the PI controller of
 /// simulate/step_control.hpp by default), and, with options.land_on_atmosphere_kinks, a step that would cross an
 /// altitude where the atmosphere has a kink (`kinks()`: US76's layer bases) is shortened to end there, the crossing
 /// time predicted from the radial speed and its change over the last step; a step so shortened, like one shortened

@@ -88,10 +88,10 @@ struct options {
   double absolute_tolerance = 1e-10;  ///< odeint error control, absolute part (SI states), in [min_tolerance, max_absolute_tolerance]
   double initial_step = 0.05;         ///< [s] first trial step
   double max_step = 0.0;              ///< [s] upper bound on a step (0: none)
-  /// Step-size controller (simulate/step_control.hpp): the PI controller, or odeint's own (before issue 12).
+  /// Step-size controller (simulate/step_control.hpp): the PI controller, or odeint's own.
   step_control controller = step_control::pi;
   /// Land a step on every altitude where the atmosphere has a kink (`kinks()`, US76's layer bases) instead of
-  /// straddling it (simulate/fly.hpp); off: the steps go across them, as before issue 12.
+  /// straddling it (simulate/fly.hpp); off: the steps go across them.
   bool land_on_atmosphere_kinks = true;
   std::size_t max_steps = 1'000'000;  ///< accepted + rejected steps before the flight stops with status step_limit
   double sample_interval = 0.0;       ///< [s] > 0: record a dense trajectory sample at this interval
@@ -106,7 +106,7 @@ struct options {
   /// relative to the Earth exceeds this, the 1st formulation once the inertial horizontal speed does (and its
   /// orbit plane is inclined; see dynamics/planet_fixed.hpp and dynamics/inertial_orbit_plane.hpp). The switch is
   /// exact at any threshold; the planet-fixed chart needs small steps just after it (its heading equation divides
-  /// by V cos gamma), the Cartesian one does not: 50 m/s (5 m/s before issue 12) saves VLS-1 7-8 % of its
+  /// by V cos gamma), the Cartesian one does not: 50 m/s (against 5 m/s) saves VLS-1 7-8 % of its
   /// right-hand sides in the planet-fixed formulation at rtol 1e-9 to 1e-12 (BENCHMARKS.md).
   double planet_fixed_min_horizontal_speed = 50.0;
   /// Fly the vehicle's sub-phases with index < phase_limit only (counted over all elements from 0), then stop

@@ -10,7 +10,7 @@
 /// of Hairer's DOPRI5 code) sets every step from the last two error estimates:
 ///     h_new = h * clamp(safety * err^(-alpha) * err_prev^beta, min_factor, max_factor),
 /// with alpha = 1/k - 0.75 beta and k = (lowest order of the pair) + 1 (Hairer's DOPRI5: beta = 0.04 for k = 5);
-/// beta = 0.02 k / 5 here, measured on VLS-1 (BENCHMARKS.md, issue 12: 4-7 % fewer right-hand sides than 0.04 at
+/// beta = 0.02 k / 5 here, measured on VLS-1 (BENCHMARKS.md, step control: 4-7 % fewer right-hand sides than 0.04 at
 /// rtol 1e-9 to 1e-12, still under 5 % rejected steps; 0.08 takes 10-30 % more, 0 rejects more);
 /// after a rejection the step shrinks by clamp(safety err^(-1/k), min_factor, 1) and the next accepted step may
 /// not grow (Hairer's "no increase after a rejection").
@@ -23,7 +23,7 @@ namespace lvtraj::simulate {
 
 /// How a flight's step size is controlled (options::controller).
 enum class step_control {
-  odeint,  ///< odeint's default_step_adjuster (the behaviour before issue 12)
+  odeint,  ///< odeint's default_step_adjuster (the benchmarks' baselines use it)
   pi,      ///< PI controller, see simulate/step_control.hpp (the default)
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file Ariane 5, the paper's Table 4 (Schlingloff 1987), to a 200 km circular orbit from Kourou, no coast.
 ///
-/// Reading of the table's columns (issue: Ariane 5):
+/// Reading of the table's columns:
 ///  - "1st stage": the cryogenic core, 155 t of propellant, 15 t dry, Isp 342 s at sea level / 439 s in vacuum,
 ///    burning 651.756 s, C_D S 18.32 m^2;
 ///  - "2nd stage": the two solid boosters together, 450 t, 80 t dry, Isp 245 / 279 s, burning 146.84 s,

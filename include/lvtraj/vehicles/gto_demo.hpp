@@ -1,6 +1,6 @@
 #pragma once
 /// \file A demonstration two-stage vehicle with strap-on boosters, some lit at lift-off and some air-lit, flying
-/// from Kourou to a geostationary transfer orbit (issue 9's benchmark). Not a real vehicle: plausible numbers in
+/// from Kourou to a geostationary transfer orbit (a benchmark mission). Not a real vehicle: plausible numbers in
 /// the class of a Delta II 7925 scaled up (a kerosene core with solid strap-ons, a high-energy upper stage).
 ///
 ///  - core stage (liquid): 120 t of propellant, 9 t dry, Isp 265 s at sea level / 310 s in vacuum, 260 s burn;
@@ -63,13 +63,13 @@ inline constexpr std::size_t upper_index = 1;  ///< the upper stage's element
 /// steering_nodes<N>::times; tables of 5 and 9 nodes are defined.
 template <std::size_t N>
 struct steering_nodes;
-/// 5 nodes (12 variables, issue 9's benchmark): at the strap-ons' events, the core's burnout and the upper stage's
+/// 5 nodes (12 variables, the benchmark's): at the strap-ons' events, the core's burnout and the upper stage's
 /// burnout.
 template <>
 struct steering_nodes<5> {
   static constexpr std::array<double, 5> times{20.0, 66.0, 131.0, 260.0, 760.0};  ///< [s]
 };
-/// 9 nodes (20 variables, issue 12's benchmark): the 5 above, where thrust, mass flow or drag area jump (an optimal
+/// 9 nodes (20 variables, for exact derivatives): the 5 above, where thrust, mass flow or drag area jump (an optimal
 /// steering has its kinks there), and
 ///  - 45 s, between the pitch-over and the ground-lit burnout: the transonic and maximum-dynamic-pressure stretch,
 ///    flown as a gravity turn at small angle of attack;
@@ -81,7 +81,7 @@ template <>
 struct steering_nodes<9> {
   static constexpr std::array<double, 9> times{20.0, 45.0, 66.0, 131.0, 195.0, 260.0, 427.0, 593.0, 760.0};  ///< [s]
 };
-inline constexpr std::size_t nodes = 5;  ///< issue 9's table, the default below
+inline constexpr std::size_t nodes = 5;  ///< the 5-node table, the default below
 inline constexpr std::array<double, nodes> node_times = steering_nodes<nodes>::times;
 inline constexpr double vertical_rise = 8.0;  ///< [s]
 

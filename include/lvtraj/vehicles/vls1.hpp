@@ -1,7 +1,7 @@
 #pragma once
 /// \file VLS-1, the paper's Table 5 (Schlingloff 1987), four solid stages with a coast before the fourth.
 ///
-/// Two data readings (issue: direct method):
+/// Two data readings:
 ///  - as_printed: the table as printed, thrust independent of ambient pressure;
 ///  - pressure_thrust: the first stage's 257.9 s is its vacuum Isp and its four boosters together have a nozzle
 ///    exit area of `first_stage_exit_area` (default 1.8 m^2, an assumption), so F = F_vac - p A_e.
