@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The speed benchmarks, the one command behind BENCHMARKS.md: installs what is missing, configures a Release build with
-# the benchmarks (no tests) in build/bench (or $LVTRAJ_BENCH_DIR), builds it, runs every benchmark three times
-# (aggregates only; JSON in <dir>/bench-1.json), prints the derived figures (benchmarks/summarize.py, needs python3)
-# and times the compilation of one mission (benchmarks/compile_time.sh). Extra arguments go to the benchmark binary,
+# The speed benchmarks, the one command behind docs/performance.md: installs what is missing, configures a Release build
+# with the benchmarks (no tests) in build/bench (or $LVTRAJ_BENCH_DIR), builds it, runs every benchmark three times
+# (aggregates only; JSON in <dir>/bench-1.json), prints the derived figures (benchmarks/summarize.py, needs python3) and
+# times the compilation of one mission (benchmarks/compile_time.sh). Extra arguments go to the benchmark binary,
 # e.g. `scripts/bench.sh --benchmark_filter=flight`.
 # The machine should be otherwise idle: every figure is a single-core time except the PSO's 2-thread run.
 set -euo pipefail

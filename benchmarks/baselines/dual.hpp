@@ -4,7 +4,7 @@
 /// fixed-size Eigen vector of duals is a flat array. Only what the physics uses is defined; every function's
 /// derivative is the chain rule on its real part (value()), which is computed exactly as in double.
 /// The alternative to Eigen's AutoDiffScalar<Matrix<double, N, 1>> measured by benchmarks/bench_sensitivity.cpp
-/// (BENCHMARKS.md, "Exact derivatives"): slower there, so the library uses Eigen's (core/autodiff.hpp).
+/// (docs/performance.md, "Exact derivatives"): slower there, so the library uses Eigen's (core/autodiff.hpp).
 #include <array>
 #include <cmath>
 #include <limits>

@@ -109,7 +109,7 @@ void print_table1(const solved<dynamics::inertial_orbit_plane>& s, double R) {
                 x[F::raan] / deg);
   }
   std::printf("(*) ours: argument of latitude travelled since lift-off; paper: its 'Omega' column minus 90 deg\n"
-              "    (the table's headings do not match its contents: see ../shared notes and the README).\n");
+              "    (the table's headings do not match its contents: see ../shared notes and docs/paper.md).\n");
 }
 
 void print_table2(const solved<dynamics::planet_fixed>& s, double R) {

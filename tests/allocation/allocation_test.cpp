@@ -1,4 +1,4 @@
-// The design promises "no heap allocation inside a flight without dense output" (README, Design;
+// The design promises "no heap allocation inside a flight without dense output" (docs/development.md, "Design";
 // simulate/fly.hpp). This executable replaces the global operator new/delete with counting versions and checks
 // that a VLS-1 flight (every formulation) and one evaluate() of the direct method's problem allocate nothing.
 #include <gtest/gtest.h>

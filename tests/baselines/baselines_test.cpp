@@ -230,7 +230,7 @@ void expect_same_flight(const three_flights& f, double tol) {
   EXPECT_EQ(f.c.final_time, f.a.final_time);
   expect_same_final(f.b.x, f.a.final_state, tol, "flat vs lvtraj");
   expect_same_final(f.c.final_state, f.a.final_state, tol, "OO vs lvtraj");
-  // it is the VLS-1 flight the README describes: about 500 km up at injection
+  // it is the VLS-1 flight docs/paper.md describes: about 500 km up at injection
   EXPECT_NEAR((f.a.final_state[pf::r] - earth::wgs84::equatorial_radius) / 1000.0, 498.5, 2.0);
 }
 
@@ -246,7 +246,7 @@ TEST(Baselines, FullFlightsFromTheCommonStartAgree) {
 // steps. The flat one rounds differently (sin/cos instead of tan,
 // V instead of |v_rel|, ...); the step-size controller amplifies that at the kinks of the US76 layers (11, 20, 32,
 // 47, 51 km), where most rejections happen, into a slightly different step sequence: the same trajectory to within
-// the integration error, a few percent more or fewer right-hand sides. BENCHMARKS.md compares per flight and per
+// the integration error, a few percent more or fewer right-hand sides. docs/performance.md compares per flight and per
 // right-hand side. The integration error is measured against the flight at rtol 1e-13: a controller that keeps each
 // accepted step's local error below rtol |x| has a global error of at most their sum, ~120 steps x 1e-9 = 1.2e-7
 // relative (measured: lvtraj 2.7e-8, 18 cm, the flat baseline 8.4e-9; the two may agree far better than that by the

@@ -3,7 +3,8 @@ lvtraj_add_test(test_deck deck_test.cpp)
 target_link_libraries(test_deck PRIVATE nlohmann_json::nlohmann_json)
 
 # The `lvtraj` command on every deck (each flies its steering's start values to the end); VLS-1's events at the paper's Table 3 parameters (reading (b): 22.5 km at
-# the 1st burnout, 498.5 km at injection, README "Which data reading"), and a bad --set refused with exit code 1.
+# the 1st burnout, 498.5 km at injection, docs/paper.md "Which data reading matches the paper"), and a bad --set
+# refused with exit code 1.
 if(TARGET lvtraj_command)
   foreach(deck vls1 ariane5 vls_alfa gto_demo ariane5_sso ariane5_51deg vls1_linear_tangent)
     add_test(NAME lvtraj_fly_${deck} COMMAND lvtraj_command fly ${PROJECT_SOURCE_DIR}/examples/missions/${deck}.json)
@@ -20,7 +21,7 @@ if(TARGET lvtraj_command)
     PASS_REGULAR_EXPRESSION "vehicle.stages\\[1\\].propellant_kg must be a finite decimal number, got \"abc\"")
 endif()
 
-# `lvtraj optimise` on the paper decks gives the dedicated examples' optima (README: VLS-1 271.55 kg, coast
+# `lvtraj optimise` on the paper decks gives the dedicated examples' optima (docs/paper.md: VLS-1 271.55 kg, coast
 # 324.01 s, reading (b); Ariane 5 18 379.5 kg with the knot at booster separation; VLS-Alfa by the hybrid method:
 # direct 163.37 kg, margin 0.216 kg, modes (i) 163.60 and (ii) 163.59 kg, as examples/vls_alfa prints them); a shape
 # not supported yet is refused by its JSON path. The PI step control moved two last digits: VLS-1's beta1 74.21
@@ -33,7 +34,7 @@ if(TARGET lvtraj_command)
   set_tests_properties(lvtraj_optimise_vls1 PROPERTIES
     PASS_REGULAR_EXPRESSION "direct +271\\.55 +324\\.01 +74\\.22 +36\\.72 +52\\.46 \\| converged")
   # the deck vehicle's trade factors (mission/trade_factors.hpp on the sequence: its stages by name) are the type
-  # list's, README "Trade factors", to their printed digits
+  # list's, docs/mission.md "Trade factors", to their printed digits
   add_test(NAME lvtraj_optimise_vls1_trade_factors COMMAND lvtraj_command optimise ${_missions}/vls1.json --out ${_out}/vls1_tf --no-plots)
   set_tests_properties(lvtraj_optimise_vls1_trade_factors PROPERTIES PASS_REGULAR_EXPRESSION
     "stage1 +-0\\.0153 +2\\.44[0-9] +0\\.0116 +9\\.7[0-9]*e-05.*stage2 +-0\\.0515 +1\\.52[0-9] +0\\.0224 +1\\.67[0-9]*e-04.*stage3 +-0\\.20[0-9]* +2\\.35[0-9] +0\\.0357 .*stage4 +-1\\.0000 +2\\.0[0-9]* +0\\.22[0-9]* +-1\\.8[0-9]*e-05")
@@ -52,7 +53,7 @@ if(TARGET lvtraj_command)
   set_tests_properties(lvtraj_optimise_unsupported PROPERTIES PASS_REGULAR_EXPRESSION
     "mission.steering.knot = \"first_stage_end\": must be \"first_burnout\" with method hybrid \\(lvtraj optimise supports")
   # the knot at the first stage's end (Ariane 5: the core's burnout, the boosters long gone): the ariane5 example's
-  # 17 418.8 kg (README, its table) from the example's start for that knot
+  # 17 418.8 kg (docs/paper.md, its Ariane 5 table) from the example's start for that knot
   add_test(NAME lvtraj_optimise_ariane5_core_burnout_knot COMMAND lvtraj_command optimise ${_missions}/ariane5.json
            --out ${_out}/ariane5_core_burnout --no-plots --set mission.steering.knot=first_stage_end
            --set mission.variables.payload_kg.start=15000 --set mission.steering.beta_deg.start[0]=100
@@ -102,10 +103,10 @@ if(TARGET lvtraj_command)
     "vehicle.stages\\[1\\].propellant_kg = -100: must be > 0 \\(at the sweep point stage2.propellant_kg = -100\\)")
 endif()
 
-# The table-steered shapes on the decks of missions nobody had run here (README "Your own vehicle"): each optimises
-# to its measured figure and injects into its orbit (optimise_figures.cmake: JSON values within bounds). Measured:
-# the GTO demonstrator's final mass 6790.44 kg (margin 1290.44 kg) to 250 x 35786 km, 6 deg, RAAN 200 deg, argument
-# of perigee 130 deg; Ariane 5 to the 800 km, 98.603 deg sun-synchronous orbit 6424.29 kg; to 260 km, 51.6 deg
+# The table-steered shapes on the decks of missions beyond the paper (docs/deck.md "What the shipped decks give"): each
+# optimises to its measured figure and injects into its orbit (optimise_figures.cmake: JSON values within bounds).
+# Measured: the GTO demonstrator's final mass 6790.44 kg (margin 1290.44 kg) to 250 x 35786 km, 6 deg, RAAN 200 deg,
+# argument of perigee 130 deg; Ariane 5 to the 800 km, 98.603 deg sun-synchronous orbit 6424.29 kg; to 260 km, 51.6 deg
 # 16076.05 kg. The two Ariane 5 solves ended `stalled` at the flights' noise floor under odeint's step control
 # (restarted from their end they stalled at once, at the same payload to 0.01 kg); they now converge, to the same
 # figures.
@@ -189,12 +190,12 @@ injected_orbit.apogee_altitude_km:799.99:800.01")
            --set "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800, \"injection\": \"free\"}")
   set_tests_properties(lvtraj_optimise_elliptic_free PROPERTIES PASS_REGULAR_EXPRESSION
     "mission.target = \"elliptic\": must be a circular target, or an elliptic one injected at_perigee")
-  # Path constraints (examples/lvtraj/path.cpp): VLS-1's deck with q <= 66 kPa, 92 % of its free optimum's 71.8 kPa
-  # and above the 62.3 kPa the polynomial pitch can reach (README "Path constraints"), and a heat-flux limit 20 times
-  # its peak. Measured: 266.90 kg (4.65 kg less than without the limit), q on the limit with multiplier 134 kg, the
-  # heat flux inactive (multiplier 0). Tolerances: 0.1 kg is ten times the solver's payload noise (mission/solve.hpp)
-  # and far below the limit's cost; the peak must sit on the limit (within 0.1 %: active) and hold it to 1e-6 (the
-  # inequality tolerance is 1e-8 of the limit).
+  # Path constraints (examples/lvtraj/path.cpp): VLS-1's deck with q <= 66 kPa, 92 % of its free optimum's 71.8 kPa and
+  # above the 62.3 kPa the polynomial pitch can reach (docs/mission.md "Path constraints"), and a heat-flux limit 20
+  # times its peak. Measured: 266.90 kg (4.65 kg less than without the limit), q on the limit with multiplier 134 kg,
+  # the heat flux inactive (multiplier 0). Tolerances: 0.1 kg is ten times the solver's payload noise
+  # (mission/solve.hpp) and far below the limit's cost; the peak must sit on the limit (within 0.1 %: active) and hold
+  # it to 1e-6 (the inequality tolerance is 1e-8 of the limit).
   lvtraj_optimise_figures_with(vls1_max_q vls1 "mission.path_constraints={\"dynamic_pressure_Pa\": 66000, \"heat_flux_W_m2\": 1e9}"
     "payload_kg:266.80:267.00;path_constraints.dynamic_pressure_Pa.peak:65934:66000.066;\
 path_constraints.dynamic_pressure_Pa.multiplier:1:10000;path_constraints.heat_flux_W_m2.multiplier:0:0;\

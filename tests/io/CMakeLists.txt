@@ -1,5 +1,5 @@
 # Runs each example into a scratch directory (CTest fixtures), then checks what it wrote: the CSV columns, the JSON
-# fields the README documents, and the PNG figures.
+# fields docs/paper.md documents, and the PNG figures.
 lvtraj_add_test(test_output_files output_files_test.cpp)  # io::staged_outputs: all-or-nothing output files
 
 if(NOT LVTRAJ_BUILD_EXAMPLES)

@@ -47,7 +47,7 @@ void expect_same_optimum_from_every_seed(const std::string& name, typename Case:
   }
   // Measured over seeds 1-20 (VLS-1, VLS-Alfa text reading): margin spread 1e-5 kg, zero-margin and depletion
   // payload spreads 2e-4 kg, modes (i) - (ii) 0.000-0.0033 kg. "The same optimum" is asserted at 0.01 kg, the
-  // README's printed digit: mode (ii) stops at the noise floor of its gradient (the atmospheric flight is flown
+  // printed digit of docs/paper.md: mode (ii) stops at the noise floor of its gradient (the atmospheric flight is flown
   // again in each evaluation), which from a start 0.2 kg away left up to 0.014 kg; 0.01 kg is below that and 50x
   // above the seeds' spread.
   EXPECT_LT(margin.width(), 0.01) << name;

@@ -109,7 +109,7 @@ TEST(EllipticTarget, MaximumPayloadToA300By800KmOrbitInjectedAtPerigee) {
   const double nu = std::remainder(s.injected.true_anomaly, 2 * std::numbers::pi);
   EXPECT_NEAR(nu, 0.0, 1e-5);  // at perigee: u = 0 to 1e-4 m/s is 1e-5 rad of true anomaly here
   // Measured 307.15 kg (35.6 kg more than to the 500 km circle: the vehicle need not circularise). 0.01 kg is ten
-  // times the optimum's spread between rtol 1e-8 and 1e-10 (README).
+  // times the optimum's spread between rtol 1e-8 and 1e-10.
   EXPECT_NEAR(-s.f, 307.15, 0.01);
 }
 

@@ -1,6 +1,6 @@
 // The step control of a flight (simulate/step_control.hpp, simulate/fly.hpp): the PI
 // controller's formula, US76's kink altitudes, and what landing steps on them does to a flight's accuracy and
-// smoothness (BENCHMARKS.md, step control).
+// smoothness (docs/performance.md, "Step control").
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -41,7 +41,7 @@ class us76 {
   /// bases of the layers 2-7 (lapse-rate changes) and the join to the upper table at 86 km. A step of the flight
   /// that straddles one has a larger error (simulate/fly.hpp lands steps on them). The upper table's nodes are
   /// kinks too, but above 86 km the density is below 7e-6 kg/m^3: a flight's drag is too small there for them to
-  /// matter to the step size (BENCHMARKS.md, step control).
+  /// matter to the step size (docs/performance.md, "Step control").
   [[nodiscard]] std::span<const double> kinks() const noexcept { return kink_altitudes; }
 
   /// Atmospheric state at geometric altitude h [m].

@@ -1,7 +1,7 @@
 #pragma once
 /// \file The forward-mode scalar of the flight's sensitivities (simulate/sensitivity.hpp): Eigen's AutoDiffScalar with
 /// a fixed-size derivative vector (no heap), chosen over a small dual type of our own because it is faster on the
-/// replayed flight (BENCHMARKS.md, "Exact derivatives"; the dual type is kept as benchmarks/baselines/dual.hpp).
+/// replayed flight (docs/performance.md, "Exact derivatives"; the dual type is kept as benchmarks/baselines/dual.hpp).
 /// Eigen defines its arithmetic, sqrt, sin, cos, exp, log, pow, asin, atan2; what the physics also calls is
 /// defined here in namespace Eigen, where argument-dependent lookup finds it: lvtraj's value() (the real part,
 /// core/scalar.hpp), hypot, and remainder by a constant period.

@@ -204,7 +204,7 @@ class upper_stage_design_problem {
 
   /// The particle swarm's view: f = -payload*, c = max(0, g); false when the inner solve does not reach an optimum.
   /// One thread per inner solve: the swarm already evaluates a particle on every core (nesting the inner finite
-  /// differences' threads inside it measured no faster on 2 cores: 2.09 s against 2.04 s, BENCHMARKS.md).
+  /// differences' threads inside it measured no faster on 2 cores: 2.09 s against 2.04 s, docs/performance.md).
   bool evaluate(const variables& p, double& f, constraints& c) const {
     const auto e = evaluate_design(p, warm_start_, 1);
     if (!e.ok()) return false;

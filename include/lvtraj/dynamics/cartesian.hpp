@@ -21,7 +21,7 @@ struct cartesian {
     k.v_inertial = vec3<Scalar>(s[vx], s[vy], s[vz]);
     // The horizontal part of v from r^2 (v - (r . v) r / r^2), not from up = r / |r|: its square root and division
     // then run beside r's instead of after them (the chain sqrt -> divide -> sqrt -> divide was a third of a
-    // right-hand side's time: perf, BENCHMARKS.md).
+    // right-hand side's time: perf, docs/performance.md).
     const Scalar r2 = R.squaredNorm();
     const Scalar rv = k.v_inertial.dot(R);
     k.r = sqrt(r2);

@@ -23,7 +23,7 @@ struct kinematics {
   Scalar u;               ///< radial inertial speed [m/s]
   Scalar v;               ///< horizontal inertial speed [m/s]
   /// The formulation's own scratch: the sines and cosines its kinematics_of computed, which its derivative reuses
-  /// instead of calling libm again (sincos is most of a right-hand side's cost: BENCHMARKS.md).
+  /// instead of calling libm again (sincos is most of a right-hand side's cost: docs/performance.md).
   std::array<Scalar, 6> trig{};
 };
 

@@ -10,7 +10,7 @@
 
 namespace lvtraj::io {
 
-/// The columns, in order. Documented in the README; tests check them.
+/// The columns, in order. Documented in docs/paper.md ("Outputs of the examples"); tests check them.
 inline constexpr std::string_view trajectory_csv_header =
     "t_s,altitude_km,relative_speed_mps,inertial_speed_mps,flight_path_deg,inertial_flight_path_deg,"
     "dynamic_pressure_kpa,mach,mass_kg,axial_acceleration_mps2,semi_major_axis_km,eccentricity,inclination_deg,"

@@ -172,7 +172,7 @@ struct hybrid_options {
   double margin_tolerance = 1e-3;  ///< [kg] |margin| at which the secant stops
   /// Newton shooting and the polishes take the flights' exact derivatives (mission/sensitivity.hpp: one flight and
   /// one dual-number replay a gradient) instead of finite differences (2-4 flights a variable). Same optimum
-  /// (BENCHMARKS.md, "Exact derivatives in the hybrid method").
+  /// (docs/performance.md, "Exact derivatives in the hybrid method").
   bool exact_derivatives = true;
 };
 

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <limits>
 // The three steppers offered and the controlled stepper only: the <boost/numeric/odeint.hpp> umbrella costs
-// ~3 s and ~300 MB of parsing per translation unit (BENCHMARKS.md, compile time).
+// ~3 s and ~300 MB of parsing per translation unit (docs/performance.md, "Compile time of one mission").
 // clang-format off: the Eigen adapter must come after odeint's algebra dispatcher
 #include <boost/numeric/odeint/algebra/vector_space_algebra.hpp>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
@@ -107,7 +107,7 @@ struct options {
   /// orbit plane is inclined; see dynamics/planet_fixed.hpp and dynamics/inertial_orbit_plane.hpp). The switch is
   /// exact at any threshold; the planet-fixed chart needs small steps just after it (its heading equation divides
   /// by V cos gamma), the Cartesian one does not: 50 m/s (against 5 m/s) saves VLS-1 7-8 % of its
-  /// right-hand sides in the planet-fixed formulation at rtol 1e-9 to 1e-12 (BENCHMARKS.md).
+  /// right-hand sides in the planet-fixed formulation at rtol 1e-9 to 1e-12 (docs/performance.md, "Step control").
   double planet_fixed_min_horizontal_speed = 50.0;
   /// Fly the vehicle's sub-phases with index < phase_limit only (counted over all elements from 0), then stop
   /// with status ok: e.g. up to the start of a coast.

@@ -4,13 +4,13 @@
 /// odeint's `default_step_adjuster` shrinks a rejected step by 0.9 err^(-1/(p-1)) (p the error estimate's order:
 /// -1/3 for Dormand-Prince 5(4)), grows an accepted one by 0.9 err^(-1/q) only if err < 0.5, and otherwise keeps
 /// it: an accepted step is never shrunk, so a step that drifts towards err = 1 runs on into a rejection (an
-/// accept-accept-reject cycle through VLS-1's upper stages, BENCHMARKS.md).
+/// accept-accept-reject cycle through VLS-1's upper stages, docs/performance.md).
 ///
 /// The PI controller (Gustafsson 1991; Hairer & Wanner, Solving ODEs II, Sec. IV.2, Eq. 2.43c; the step control
 /// of Hairer's DOPRI5 code) sets every step from the last two error estimates:
 ///     h_new = h * clamp(safety * err^(-alpha) * err_prev^beta, min_factor, max_factor),
 /// with alpha = 1/k - 0.75 beta and k = (lowest order of the pair) + 1 (Hairer's DOPRI5: beta = 0.04 for k = 5);
-/// beta = 0.02 k / 5 here, measured on VLS-1 (BENCHMARKS.md, step control: 4-7 % fewer right-hand sides than 0.04 at
+/// beta = 0.02 k / 5 here, measured on VLS-1 (docs/performance.md: 4-7 % fewer right-hand sides than 0.04 at
 /// rtol 1e-9 to 1e-12, still under 5 % rejected steps; 0.08 takes 10-30 % more, 0 rejects more);
 /// after a rejection the step shrinks by clamp(safety err^(-1/k), min_factor, 1) and the next accepted step may
 /// not grow (Hairer's "no increase after a rejection").

@@ -22,7 +22,8 @@ inline constexpr double default_first_stage_exit_area = 1.8;  ///< [m^2] assumpt
 inline constexpr double paper_payload = 270.5;                ///< [kg] Table 3, 1st formulation
 inline constexpr double paper_coast = 347.71;                 ///< [s] Table 3, 1st formulation
 /// [s] end of the vertical rise. Not given by the paper; 6 s is the value for which the paper's own Table 3
-/// parameters, flown forward under reading (b), reproduce Table 1's altitudes best (README, "Which reading").
+/// parameters, flown forward under reading (b), reproduce Table 1's altitudes best (docs/paper.md, "Which data
+/// reading matches the paper").
 inline constexpr double vertical_rise = 6.0;
 
 /// Table 5 rows: propellant [kg], dry [kg], Isp [s], burn time [s], C_D S [m^2].
