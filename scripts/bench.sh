@@ -7,7 +7,7 @@
 # The machine should be otherwise idle: every figure is a single-core time except the PSO's 2-thread run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/ensure-packages.sh time
+scripts/ensure-packages.sh bench
 dir=${LVTRAJ_BENCH_DIR:-build/bench}
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DLVTRAJ_BUILD_BENCHMARKS=ON -DLVTRAJ_BUILD_TESTS=OFF \
       -DLVTRAJ_BUILD_EXAMPLES=OFF >/dev/null

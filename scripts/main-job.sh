@@ -3,7 +3,7 @@
 # Prints the result tables and writes CSV, JSON and PNG figures into out/ (or the --out DIR given).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/ensure-packages.sh
+scripts/ensure-packages.sh main
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DLVTRAJ_BUILD_TESTS=OFF >/dev/null
 cmake --build build/release -j2 --target vls1
 exec build/release/examples/vls1 --out out "$@"

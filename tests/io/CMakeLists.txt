@@ -18,6 +18,7 @@ gtest_discover_tests(test_outputs DISCOVERY_MODE PRE_TEST
 
 # Every example's command line fed bad input: exit codes, messages, previous outputs untouched.
 add_executable(test_bad_input_cli bad_input_cli_test.cpp)
+target_compile_features(test_bad_input_cli PRIVATE cxx_std_20)
 target_link_libraries(test_bad_input_cli PRIVATE GTest::gtest_main)
 target_compile_definitions(test_bad_input_cli PRIVATE LVTRAJ_VLS1_EXE="$<TARGET_FILE:vls1>"
                            LVTRAJ_ARIANE5_EXE="$<TARGET_FILE:ariane5>" LVTRAJ_VLS_ALFA_EXE="$<TARGET_FILE:vls_alfa>"
