@@ -1,5 +1,5 @@
-// Tests of lvtraj::optimize::gradient_projection on Hock-Schittkowski problems and on purpose-built cases, with
-// fixed sizes and sized at run time.
+// Tests of lvtraj::optimize::gradient_projection on Hock-Schittkowski problems and on purpose-built cases, solved
+// through any_problem (sized at run time) and, where that is what is tested, with fixed sizes.
 #include "test_support.hpp"
 
 #include "simplex_projection.hpp"
@@ -133,7 +133,7 @@ void expect_hs(const char* name, const vec<Problem::num_variables>& x0, const ve
                double fstar) {
   const Problem problem;
   const auto r = run(name, problem, x0);
-  EXPECT_EQ(r.status, gradient_projection<Problem>::status::converged) << r.message();
+  EXPECT_EQ(r.status, any_solver::status::converged) << r.message();
   for (int i = 0; i < Problem::num_variables; ++i) EXPECT_NEAR(r.x(i), xstar(i), x_tolerance) << name << " x" << i;
   EXPECT_NEAR(r.f, fstar, x_tolerance * std::max(1.0, std::abs(fstar))) << name;
   EXPECT_LE(r.constraint_violation, 1e-10);
@@ -218,9 +218,9 @@ TEST(GradientProjectionMultipliers, ScaledQuadraticMatchesKKTAndSensitivity) {
   rhs << -scaled_qp::q(), qp.b0, qp.b1;
   const Eigen::Matrix<double, 5, 1> kkt = K.fullPivLu().solve(rhs);
 
-  auto opts = test_options<scaled_qp>();
-  opts.x_scale.setConstant(1000.0);
-  opts.c_scale.setConstant(1e4);
+  auto opts = test_options();
+  opts.x_scale.setConstant(3, 1000.0);
+  opts.c_scale.setConstant(2, 1e4);
   const auto r = run("scaled QP", qp, vec<3>(3000, -1000, 500), opts);
   ASSERT_TRUE(r.converged()) << r.message();
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.x(i) / 1000.0, kkt(i), 1e-8);
@@ -340,7 +340,7 @@ struct infeasible_circle : free_box<2, 1> {
 
 TEST(GradientProjectionFailures, InfeasibleConstraint) {
   const auto r = run("infeasible", infeasible_circle{}, vec<2>(1, 1));
-  EXPECT_EQ(r.status, gradient_projection<infeasible_circle>::status::infeasible) << r.message();
+  EXPECT_EQ(r.status, any_solver::status::infeasible) << r.message();
   EXPECT_LT(r.iterations, 100);
   EXPECT_GE(r.constraint_violation, 1.0 - 1e-12);
 }
@@ -360,7 +360,7 @@ struct infeasible_box {
 
 TEST(GradientProjectionFailures, InfeasibleBecauseOfBounds) {
   const auto r = run("infeas. box", infeasible_box{}, vec<1>::Constant(0.7));
-  EXPECT_EQ(r.status, gradient_projection<infeasible_box>::status::infeasible) << r.message();
+  EXPECT_EQ(r.status, any_solver::status::infeasible) << r.message();
   EXPECT_EQ(r.x(0), 0.0);
   EXPECT_LT(r.iterations, 20);
 }
@@ -377,7 +377,7 @@ struct fails_left : free_box<2, 1> {
 
 TEST(GradientProjectionFailures, EvaluationFailsAtStart) {
   const auto r = run("fail x0", fails_left{}, vec<2>(-1, 0));
-  EXPECT_EQ(r.status, gradient_projection<fails_left>::status::evaluation_failed);
+  EXPECT_EQ(r.status, any_solver::status::evaluation_failed);
   EXPECT_EQ(r.function_evaluations, 1);
   EXPECT_EQ(r.iterations, 0);
 }
@@ -392,7 +392,7 @@ struct nan_objective : free_box<1, 0> {
 
 TEST(GradientProjectionFailures, NaNAtStartIsEvaluationFailure) {
   const auto r = run("NaN x0", nan_objective{}, vec<1>::Zero());
-  EXPECT_EQ(r.status, gradient_projection<nan_objective>::status::evaluation_failed);
+  EXPECT_EQ(r.status, any_solver::status::evaluation_failed);
 }
 
 // A trial point that cannot be evaluated is treated as merit = +inf: the line search backtracks past it.
@@ -415,10 +415,10 @@ TEST(GradientProjectionFailures, FailedTrialPointIsBacktracked) {
 }
 
 TEST(GradientProjectionFailures, IterationLimit) {
-  auto opts = test_options<hs6>();
+  auto opts = test_options();
   opts.max_iterations = 3;
   const auto r = run("limit", hs6{}, vec<2>(-1.2, 1), opts);
-  EXPECT_EQ(r.status, gradient_projection<hs6>::status::iteration_limit);
+  EXPECT_EQ(r.status, any_solver::status::iteration_limit);
   EXPECT_EQ(r.iterations, 3);
   EXPECT_TRUE(std::isfinite(r.projected_gradient_norm));  // derivatives are evaluated at the final point
 }
@@ -434,12 +434,12 @@ struct noisy_bowl : free_box<2, 1> {
 };
 
 TEST(GradientProjectionFailures, NoisyObjectiveStalls) {
-  auto opts = test_options<noisy_bowl>();
+  auto opts = test_options();
   opts.optimality_tolerance = 1e-10;
   opts.function_noise = 0.0;
   opts.max_iterations = 1000;
   const auto r = run("stalled", noisy_bowl{}, vec<2>(3, 3), opts);
-  EXPECT_EQ(r.status, gradient_projection<noisy_bowl>::status::stalled) << r.message();
+  EXPECT_EQ(r.status, any_solver::status::stalled) << r.message();
   EXPECT_NEAR(r.x(0), 1.0, 1e-3);
   EXPECT_LE(r.constraint_violation, 1e-10);
 }
@@ -459,8 +459,8 @@ struct crossed_bounds {
 };
 
 TEST(GradientProjectionValidation, LowerAboveUpperThrows) {
-  const crossed_bounds p;
-  gradient_projection<crossed_bounds> solver(p);
+  const any_problem p = crossed_bounds{};
+  any_solver solver(p);
   EXPECT_THROW((void)solver.solve(vec<2>(0.5, 1)), lvtraj::invalid_input);
   try {
     (void)solver.solve(vec<2>(0.5, 1));
@@ -471,21 +471,27 @@ TEST(GradientProjectionValidation, LowerAboveUpperThrows) {
 }
 
 TEST(GradientProjectionValidation, BadStartAndOptionsThrow) {
-  const hs28 p;
-  gradient_projection<hs28> solver(p);
+  const any_problem p = hs28{};
+  any_solver solver(p);
   EXPECT_THROW((void)solver.solve(vec<3>(0, std::nan(""), 0)), lvtraj::invalid_input);
   EXPECT_THROW((void)solver.solve(vec<3>(0, inf, 0)), lvtraj::invalid_input);
 
-  using opts_t = gradient_projection<hs28>::options;
+  using opts_t = any_solver::options;
   const auto rejects = [&](auto&& modify) {
     opts_t o;
     modify(o);
-    EXPECT_THROW((gradient_projection<hs28>(p, o)), lvtraj::invalid_input);
+    EXPECT_THROW((any_solver(p, o)), lvtraj::invalid_input);
   };
   rejects([](opts_t& o) { o.optimality_tolerance = 0; });
   rejects([](opts_t& o) { o.constraint_tolerance = -1e-8; });
-  rejects([](opts_t& o) { o.x_scale(1) = 0; });
-  rejects([](opts_t& o) { o.c_scale(0) = std::nan(""); });
+  rejects([](opts_t& o) {
+    o.x_scale.setOnes(3);
+    o.x_scale(1) = 0;
+  });
+  rejects([](opts_t& o) {
+    o.c_scale.setOnes(1);
+    o.c_scale(0) = std::nan("");
+  });
   rejects([](opts_t& o) { o.max_iterations = -1; });
   rejects([](opts_t& o) { o.fd_relative_step = -1e-6; });
   rejects([](opts_t& o) { o.armijo = 0.7; });
@@ -498,13 +504,13 @@ TEST(GradientProjectionValidation, BadStartAndOptionsThrow) {
 TEST(GradientProjectionBehaviour, ParallelFiniteDifferencesGiveTheSameIterates) {
   // Each variable's partial is the same computation on whichever thread runs it: the iterates, the evaluation
   // count and the multipliers are bit-identical for 1, 2, 3 and 8 threads (8 > num_variables: capped at 5).
-  const hs78 p;
-  auto o = test_options<hs78>();
-  const auto serial = gradient_projection<hs78>(p, o).solve(vec<5>(-2, 1.5, 2, -1, -1));
+  const any_problem p = hs78{};
+  auto o = test_options();
+  const auto serial = any_solver(p, o).solve(vec<5>(-2, 1.5, 2, -1, -1));
   ASSERT_TRUE(serial.converged()) << serial.message();
   for (const int threads : {2, 3, 8}) {
     o.threads = threads;
-    const auto r = gradient_projection<hs78>(p, o).solve(vec<5>(-2, 1.5, 2, -1, -1));
+    const auto r = any_solver(p, o).solve(vec<5>(-2, 1.5, 2, -1, -1));
     EXPECT_EQ(r.status, serial.status) << threads;
     EXPECT_EQ(r.iterations, serial.iterations) << threads;
     EXPECT_EQ(r.function_evaluations, serial.function_evaluations) << threads;
@@ -515,14 +521,14 @@ TEST(GradientProjectionBehaviour, ParallelFiniteDifferencesGiveTheSameIterates) 
 }
 
 TEST(GradientProjectionBehaviour, CallbackSeesEveryIterate) {
-  const hs7 p;
-  gradient_projection<hs7> solver(p, test_options<hs7>());
+  const any_problem p = hs7{};
+  any_solver solver(p, test_options());
   std::vector<int> seen;
   double last_violation = -1;
-  const auto r = solver.solve(vec<2>(2, 2), [&](int k, double, double violation) {
-    seen.push_back(k);
-    last_violation = violation;
-  });
+  const auto r = solver.solve(vec<2>(2, 2), progress([&](int k, double, double violation) {
+                                seen.push_back(k);
+                                last_violation = violation;
+                              }));
   ASSERT_TRUE(r.converged());
   ASSERT_EQ(static_cast<int>(seen.size()), r.iterations + 1);
   for (int k = 0; k <= r.iterations; ++k) EXPECT_EQ(seen[static_cast<std::size_t>(k)], k);
@@ -532,7 +538,7 @@ TEST(GradientProjectionBehaviour, CallbackSeesEveryIterate) {
 TEST(GradientProjectionBehaviour, IdentityMetricIsJacobsMethod) {
   // quasi_newton = false: plain projected gradient + restoration. On HS28 (quadratic f, linear c) it converges
   // linearly; the BFGS metric must need far fewer iterations.
-  auto opts = test_options<hs28>();
+  auto opts = test_options();
   opts.quasi_newton = false;
   opts.max_iterations = 5000;
   const auto jacob = run("HS28 Jacob", hs28{}, vec<3>(-4, 1, 1), opts);
@@ -544,8 +550,8 @@ TEST(GradientProjectionBehaviour, IdentityMetricIsJacobsMethod) {
 
 TEST(GradientProjectionBehaviour, ForwardDifferences) {
   // Forward differences with h = 1e-5: gradient error ~1e-5, so only ~1e-5 accuracy is expected.
-  auto opts = gradient_projection<hs7>::options{};
-  opts.differences = gradient_projection<hs7>::difference_scheme::forward;
+  auto opts = any_solver::options{};
+  opts.differences = any_solver::difference_scheme::forward;
   opts.optimality_tolerance = 1e-5;
   const auto r = run("HS7 forward", hs7{}, vec<2>(2, 2), opts);
   ASSERT_TRUE(r.converged()) << r.message();
@@ -553,6 +559,8 @@ TEST(GradientProjectionBehaviour, ForwardDifferences) {
   EXPECT_NEAR(r.f, -std::sqrt(3.0), 1e-4);
 }
 
+// Fixed sizes: every vector and matrix of the solve is a fixed-size member of the solver, and solve() (its summary
+// included) allocates nothing.
 TEST(GradientProjectionBehaviour, NoHeapAllocationInSolve) {
   const hs40 p;
   gradient_projection<hs40> solver(p, test_options<hs40>());
@@ -566,15 +574,15 @@ TEST(GradientProjectionBehaviour, NoHeapAllocationInSolve) {
 
 // --- problems sized at run time (Eigen::Dynamic, optimize/concepts.hpp) -------------------------------------------
 
-// The run-time sized solver makes the fixed-size one's operations in the same order, so on HS40 every iterate, f,
-// the multipliers and the evaluation counts are the same doubles. That holds where Eigen's fixed-size and run-time
-// kernels add in the same order, as for these 4 variables and 3 constraints: Eigen sums a fixed-size reduction by
-// halves (3 terms: a0 + (a1 + a2)) and a run-time one from the left ((a0 + a1) + a2), so on HS27, 35, 77, 78 and 79
-// (3 or 5 variables) the two differ by rounding (measured: at most 4e-12 relative, same iteration and evaluation
-// counts).
+// The run-time sized solver (any_problem's, which solves the other tests) makes the fixed-size one's operations in the
+// same order, so on HS40 every iterate, f, the multipliers and the evaluation counts are the same doubles. That holds
+// where Eigen's fixed-size and run-time kernels add in the same order, as for these 4 variables and 3 constraints:
+// Eigen sums a fixed-size reduction by halves (3 terms: a0 + (a1 + a2)) and a run-time one from the left
+// ((a0 + a1) + a2), so on HS27, 35, 77, 78 and 79 (3 or 5 variables) the two differ by rounding (measured: at most
+// 4e-12 relative, same iteration and evaluation counts).
 TEST(GradientProjectionRunTimeSizes, HS40IsBitIdenticalToFixedSizes) {
   const Eigen::VectorXd x0 = vec<4>::Constant(0.8);
-  EXPECT_EQ(trajectory(hs40{}, x0), trajectory(run_time_sized<hs40>{}, x0));
+  EXPECT_EQ(trajectory(hs40{}, x0), trajectory(any_problem(hs40{}), x0));
 }
 
 TEST(GradientProjectionRunTimeSizes, SimplexProjectionWith200Variables) {
@@ -597,7 +605,8 @@ TEST(GradientProjectionRunTimeSizes, SimplexProjectionWith200Variables) {
   EXPECT_LE(r.constraint_violation, 1e-10);  // the tests' constraint_tolerance
 }
 
-// Sizes given by hand, to test their checks: n variables (variable_count()), one equality of a fixed size.
+// Sizes given by hand, to test their checks: n variables (variable_count()), one equality of a fixed size; the test
+// then makes any_problem's copy of them wrong.
 struct sized_by_hand {
   static constexpr int num_variables = Eigen::Dynamic;
   static constexpr int num_constraints = 1;
@@ -614,7 +623,7 @@ struct sized_by_hand {
 };
 
 TEST(GradientProjectionRunTimeSizes, BadSizesAreNamedErrors) {
-  using solver = gradient_projection<sized_by_hand>;
+  using solver = any_solver;
   const auto expect_invalid = [](auto&& make_or_solve, const char* parameter) {
     try {
       make_or_solve();
@@ -623,7 +632,7 @@ TEST(GradientProjectionRunTimeSizes, BadSizesAreNamedErrors) {
       EXPECT_EQ(e.parameter(), parameter);
     }
   };
-  sized_by_hand p;
+  any_problem p = sized_by_hand{};
   p.n = -3;
   expect_invalid([&] { solver s(p); }, "variable_count()");
   p.n = 3;  // the bounds keep 2 entries
@@ -648,8 +657,8 @@ TEST(GradientProjectionRunTimeSizes, NoHeapAllocationInSolveInto) {
   // Every vector and matrix is sized when the solver is made; solve_into with a summary from make_summary() then
   // allocates nothing through Eigen (tests/allocation counts every operator new).
   constexpr int n = 50;
-  const simplex_projection p(n);
-  gradient_projection<simplex_projection> solver(p, test_options<simplex_projection>());
+  const any_problem p = simplex_projection(n);
+  any_solver solver(p, test_options());
   auto out = solver.make_summary();
   const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(n, 1.0 / n);
   const int failures_before = eigen_assert_failures;

@@ -1,6 +1,7 @@
 // Tests of lvtraj::optimize::gradient_projection with inequality constraints g(x) <= 0: Hock-Schittkowski problems
 // from their standard starting points, multipliers, an inactive inequality, an infeasible problem, the feasibility
-// problem and the no-allocation guarantee.
+// problem and the no-allocation guarantee, solved through any_problem (sized at run time) and, where that is what is
+// tested, with fixed sizes.
 //
 // Problems and optima: W. Hock and K. Schittkowski, "Test Examples for Nonlinear Programming Codes", Lecture Notes
 // in Economics and Mathematical Systems 187, Springer, 1981 (HS), rewritten from their g(x) >= 0 to our g(x) <= 0.
@@ -19,8 +20,7 @@ namespace {
 using namespace lvtraj_test;
 using lvtraj::optimize::feasibility_problem;
 
-template <class P>
-using status = typename gradient_projection<P>::status;
+using status = any_solver::status;
 
 // Multipliers come from least squares on finite-difference derivatives at the computed optimum: their error is the
 // gradient error (~1e-8, see x_tolerance) over the smallest singular value of the active constraints' Jacobian
@@ -32,7 +32,7 @@ template <class Problem>
 auto expect_hs(const char* name, const vec<Problem::num_variables>& x0, const vec<Problem::num_variables>& xstar,
                double fstar, const Problem& problem = Problem{}) {
   const auto r = run(name, problem, x0);
-  EXPECT_EQ(r.status, status<Problem>::converged) << r.message();
+  EXPECT_EQ(r.status, status::converged) << r.message();
   for (int i = 0; i < Problem::num_variables; ++i) EXPECT_NEAR(r.x(i), xstar(i), x_tolerance) << name << " x" << i;
   EXPECT_NEAR(r.f, fstar, x_tolerance * std::max(1.0, std::abs(fstar))) << name;
   EXPECT_LE(r.constraint_violation, 1e-10);  // the tests' constraint_tolerance
@@ -254,7 +254,7 @@ void expect_global_from_many_starts(const char* name, const vec<Problem::num_var
       x0(i) = lo(i) + (hi(i) - lo(i)) * (w - std::floor(w));
     }
     const auto r = run(name, Problem{}, x0);
-    EXPECT_EQ(r.status, status<Problem>::converged) << name << " start " << k << ": " << r.message();
+    EXPECT_EQ(r.status, status::converged) << name << " start " << k << ": " << r.message();
     EXPECT_NEAR(r.f, fstar, x_tolerance * std::max(1.0, std::abs(fstar))) << name << " start " << k;
   }
 }
@@ -282,7 +282,7 @@ struct disjoint_inequalities : free_box<2, 0, 2> {
 
 TEST(GradientProjectionInequalities, UnsatisfiableInequalitiesAreInfeasible) {
   const auto r = run("ineq infeas", disjoint_inequalities{}, vec<2>(0, 0));
-  EXPECT_EQ(r.status, status<disjoint_inequalities>::infeasible) << r.message();
+  EXPECT_EQ(r.status, status::infeasible) << r.message();
   EXPECT_LT(r.iterations, 100);
   EXPECT_GT(r.constraint_violation, 0.5);  // max(g1, g2) >= 1/2 wherever g1 + g2 >= 1
 }
@@ -306,6 +306,7 @@ TEST(GradientProjectionInequalities, FeasibilityProblemCarriesInequalities) {
 
 // --- allocation --------------------------------------------------------------------------------------------------
 
+// Fixed sizes, as in GradientProjectionBehaviour.NoHeapAllocationInSolve: solve() allocates nothing.
 TEST(GradientProjectionInequalities, NoHeapAllocationInSolve) {
   const hs100 p;
   gradient_projection<hs100> solver(p, test_options<hs100>());
@@ -317,18 +318,18 @@ TEST(GradientProjectionInequalities, NoHeapAllocationInSolve) {
   EXPECT_EQ(eigen_assert_failures, failures_before) << "Eigen allocated on the heap (or an Eigen assertion failed)";
 }
 
-// The run-time sized solver on HS71 (a held bound, an equality, an inequality in the working set), its feasibility
-// problem (sizes passed through) and HS43 (three inequalities, no equality): the same doubles as the fixed-size one
-// (see the HS40 case in gradient_projection_test.cpp for when that holds).
+// The run-time sized solver (any_problem's) on HS71 (a held bound, an equality, an inequality in the working set),
+// its feasibility problem (sizes passed through) and HS43 (three inequalities, no equality): the same doubles as the
+// fixed-size one (see the HS40 case in gradient_projection_test.cpp for when that holds).
 TEST(GradientProjectionInequalities, RunTimeSizesAreBitIdenticalToFixedSizes) {
   const Eigen::VectorXd x71 = vec<4>(1, 5, 5, 1);
   const hs71 fixed;
-  const run_time_sized<hs71> sized_at_run_time;
+  const any_problem sized_at_run_time = fixed;
   EXPECT_EQ(trajectory(fixed, x71), trajectory(sized_at_run_time, x71));
   EXPECT_EQ(trajectory(feasibility_problem<hs71>(fixed), x71),
-            trajectory(feasibility_problem<run_time_sized<hs71>>(sized_at_run_time), x71));
+            trajectory(feasibility_problem<any_problem>(sized_at_run_time), x71));
   const Eigen::VectorXd x43 = vec<4>::Zero();
-  EXPECT_EQ(trajectory(hs43{}, x43), trajectory(run_time_sized<hs43>{}, x43));
+  EXPECT_EQ(trajectory(hs43{}, x43), trajectory(any_problem(hs43{}), x43));
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 #pragma once
-// Shared by the gradient_projection tests: Eigen heap allocations inside solve() are detected with
-// EIGEN_RUNTIME_NO_MALLOC. Eigen reports them through eigen_assert, which NDEBUG (Release) compiles out, so
-// eigen_assert is redirected to a counter; this header must therefore come before the first Eigen header (and be
-// included by every test TU of the executable, so that Eigen's inline functions are the same in all of them).
+// What the gradient_projection tests share: their solver, gradient_projection on any_problem (compiled once, in
+// any_solver.cpp), its options and helpers, and a count of Eigen's heap allocations and failed assertions.
+//
+// Eigen heap allocations inside solve() are detected with EIGEN_RUNTIME_NO_MALLOC. Eigen reports them through
+// eigen_assert, which NDEBUG (Release) compiles out, so eigen_assert is redirected to a counter; this header must
+// therefore come before the first Eigen header (and be included by every unit of the executable, so that Eigen's
+// inline functions are the same in all of them).
 inline int eigen_assert_failures = 0;
 #define EIGEN_RUNTIME_NO_MALLOC
 #define eigen_assert(x)                  \
@@ -12,7 +15,7 @@ inline int eigen_assert_failures = 0;
 
 #include <lvtraj/optimize/gradient_projection.hpp>
 
-#include "run_time_sized.hpp"
+#include "any_problem.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +26,8 @@ inline int eigen_assert_failures = 0;
 namespace lvtraj_test {
 
 using lvtraj::optimize::gradient_projection;
+/// The solver of the tests: every problem goes through any_problem, except where fixed sizes are what is tested.
+using any_solver = gradient_projection<any_problem>;
 template <int N>
 using vec = lvtraj::optimize::vector<N>;
 
@@ -46,7 +51,7 @@ struct free_box {
   static vec<N> upper_bounds() { return vec<N>::Constant(inf); }
 };
 
-template <class Problem>
+template <class Problem = any_problem>
 typename gradient_projection<Problem>::options test_options() {
   typename gradient_projection<Problem>::options o;
   o.optimality_tolerance = 1e-8;
@@ -55,10 +60,9 @@ typename gradient_projection<Problem>::options test_options() {
 }
 
 /// Solves from x0, checks that no Eigen assertion failed and prints the summary.
-template <class Problem>
-auto run(const char* name, const Problem& problem, const vec<Problem::num_variables>& x0,
-         const typename gradient_projection<Problem>::options& opts = test_options<Problem>()) {
-  gradient_projection<Problem> solver(problem, opts);
+inline any_solver::summary run(const char* name, const any_problem& problem, const Eigen::VectorXd& x0,
+                               const any_solver::options& opts = test_options()) {
+  any_solver solver(problem, opts);
   const int failures_before = eigen_assert_failures;
   auto result = solver.solve(x0);
   EXPECT_EQ(eigen_assert_failures, failures_before) << name << ": an Eigen assertion failed";
@@ -71,8 +75,8 @@ template <class Problem>
 std::vector<double> trajectory(const Problem& problem, const Eigen::VectorXd& x0) {
   gradient_projection<Problem> solver(problem, test_options<Problem>());
   std::vector<double> t;
-  const auto r =
-      solver.solve(x0, [&](int k, double f, double violation) { t.insert(t.end(), {1.0 * k, f, violation}); });
+  const auto r = solver.solve(
+      x0, progress([&](int k, double f, double violation) { t.insert(t.end(), {1.0 * k, f, violation}); }));
   const auto append = [&](const auto& v) {
     for (int i = 0; i < v.size(); ++i) t.push_back(v(i));
   };
@@ -88,3 +92,16 @@ std::vector<double> trajectory(const Problem& problem, const Eigen::VectorXd& x0
 }
 
 }  // namespace lvtraj_test
+
+// any_solver with the callbacks the tests pass: defined once, in any_solver.cpp (`template`), and only declared in
+// every other unit (`extern template`), which then compiles none of the solver for any_problem.
+#define LVTRAJ_TEST_ANY_SOLVER(kind)                                                                                 \
+  kind class lvtraj::optimize::detail::gradient_projection_core<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>;    \
+  kind class lvtraj::optimize::gradient_projection<lvtraj_test::any_problem>;                                       \
+  kind lvtraj_test::any_solver::summary lvtraj_test::any_solver::solve<lvtraj::optimize::no_progress>(              \
+      const lvtraj_test::any_solver::variables&, lvtraj::optimize::no_progress&&);                                  \
+  kind lvtraj_test::any_solver::summary lvtraj_test::any_solver::solve<lvtraj_test::progress>(                      \
+      const lvtraj_test::any_solver::variables&, lvtraj_test::progress&&);                                          \
+  kind lvtraj_test::any_solver::summary& lvtraj_test::any_solver::solve_into<lvtraj::optimize::no_progress>(        \
+      const lvtraj_test::any_solver::variables&, lvtraj_test::any_solver::summary&, lvtraj::optimize::no_progress&&)
+LVTRAJ_TEST_ANY_SOLVER(extern template);

@@ -1,11 +1,14 @@
-// Tests of lvtraj::optimize::particle_swarm.
+// Tests of lvtraj::optimize::particle_swarm, solved through any_problem (sized at run time: one solver for every test
+// problem) and, to compare the two, with fixed sizes.
 //
 // PSO is a stochastic global method: a run is deterministic for a given seed, but the accuracy it reaches varies
 // from seed to seed. Every tolerance below is justified by a sweep over seeds 0..99 with the same settings (the
-// worst case over those 100 runs is quoted), and the asserted tolerance leaves a margin above that worst case.
+// worst case over those 100 runs is quoted), and the asserted tolerance leaves a margin above that worst case. The
+// sweeps were run with fixed sizes; those runs' arithmetic is the same with run-time sizes (no norm of more than 2
+// variables), so through any_problem they give the same doubles.
 #include <lvtraj/optimize/pso.hpp>
 
-#include "../optimize_gradient/run_time_sized.hpp"
+#include "../optimize_gradient/any_problem.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +23,10 @@ namespace {
 
 using lvtraj::optimize::particle_swarm;
 using lvtraj::optimize::vector;
+using lvtraj_test::any_problem;
+using lvtraj_test::progress;
+/// The solver of the tests; a fixed-size test problem converts to any_problem where it is solved.
+using solver = particle_swarm<any_problem>;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
 
@@ -144,7 +151,6 @@ double inf_norm(const S& v) {
 // ---- convergence ----
 
 TEST(ParticleSwarm, Rosenbrock2dSpso2011Defaults) {
-  using solver = particle_swarm<rosenbrock<2>>;
   // Seeds 0..99 with the defaults: worst |x - 1|_inf = 1.3e-5, worst f = 4.4e-11, all converged in <= 577
   // iterations (the narrow valley limits x-accuracy to ~sqrt(f / curvature)). Asserted: 1e-4 and 1e-9.
   for (const std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
@@ -162,7 +168,6 @@ TEST(ParticleSwarm, Rosenbrock2dSpso2011Defaults) {
 }
 
 TEST(ParticleSwarm, Rosenbrock10dConstriction) {
-  using solver = particle_swarm<rosenbrock<10>>;
   // 10-D Rosenbrock is hard for any PSO (long curved valley, a local minimum f ~ 3.98): with Clerc-Kennedy
   // constriction, ring topology, 50 particles and 4000 iterations (2e5 evaluations) seeds 0..99 give median
   // f = 0.12 and worst f = 0.62, never the local minimum (gbest topology falls into it in about 1 run in 4).
@@ -179,7 +184,6 @@ TEST(ParticleSwarm, Rosenbrock10dConstriction) {
 }
 
 TEST(ParticleSwarm, Rastrigin2dSpso2011Defaults) {
-  using solver = particle_swarm<rastrigin<2>>;
   // Seeds 0..99 with the defaults all find the global minimum: worst |x|_inf = 1.7e-9. Asserted: 1e-6.
   for (const std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
     solver::options o;
@@ -192,7 +196,6 @@ TEST(ParticleSwarm, Rastrigin2dSpso2011Defaults) {
 }
 
 TEST(ParticleSwarm, Rastrigin5dConstrictionLargeSwarm) {
-  using solver = particle_swarm<rastrigin<5>>;
   // 5-D Rastrigin has 11^5 local minima in the box; with 40-50 particles every variant ends in a local one (f ~ 1)
   // in a sizeable fraction of runs (SPSO-2011 defaults: most). Constriction + gbest + 200 particles: seeds 0..99
   // all reach the global minimum, worst
@@ -210,7 +213,6 @@ TEST(ParticleSwarm, Rastrigin5dConstrictionLargeSwarm) {
 }
 
 TEST(ParticleSwarm, EqualityConstrainedFeasibilityRules) {
-  using solver = particle_swarm<circle_line>;
   // The feasible set of an equality constraint is thin (|x + y - 1| <= 1e-6), so PSO refines along it slowly;
   // f is flat there (f - 0.5 = 2 d^2 at distance d from the optimum along the line). Seeds 0..99 with the
   // defaults: all feasible and converged, worst |f - 0.5| = 1.3e-4, worst |x - 0.5|_inf = 8.1e-3.
@@ -229,7 +231,6 @@ TEST(ParticleSwarm, EqualityConstrainedFeasibilityRules) {
 }
 
 TEST(ParticleSwarm, EqualityConstrainedExactPenalty) {
-  using solver = particle_swarm<circle_line>;
   // phi = f + 10 |x + y - 1| (exact: 10 > |lambda| = 1). Seeds 0..99: all feasible, worst |f - 0.5| = 9.3e-5,
   // worst |x - 0.5|_inf = 6.8e-3. Asserted as above.
   for (const std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
@@ -244,7 +245,6 @@ TEST(ParticleSwarm, EqualityConstrainedExactPenalty) {
 }
 
 TEST(ParticleSwarm, ImpossibleConstraintIsInfeasible) {
-  using solver = particle_swarm<impossible_constraint>;
   solver::options o;
   o.max_iterations = 200;
   o.stagnation_iterations = 0;  // only the iteration limit ends the run
@@ -261,7 +261,6 @@ TEST(ParticleSwarm, ImpossibleConstraintIsInfeasible) {
 // so max_iterations = 1e9 ran 2e8 iterations before the first count. Now every run whose swarm settles ends
 // by stagnation, with a status that says whether it found a feasible point.
 TEST(ParticleSwarm, HugeIterationBudgetEndsByStagnationWhenNothingIsFeasible) {
-  using solver = particle_swarm<impossible_constraint>;
   solver::options o;
   o.max_iterations = 1'000'000'000;
   const auto s = solver(o).solve(impossible_constraint{});
@@ -274,7 +273,6 @@ TEST(ParticleSwarm, HugeIterationBudgetEndsByStagnationWhenNothingIsFeasible) {
 }
 
 TEST(ParticleSwarm, HugeIterationBudgetEndsByStagnationWithAFeasiblePoint) {
-  using solver = particle_swarm<circle_line>;
   for (const std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
     solver::options o;
     o.seed = seed;
@@ -287,7 +285,6 @@ TEST(ParticleSwarm, HugeIterationBudgetEndsByStagnationWithAFeasiblePoint) {
 }
 
 TEST(ParticleSwarm, DegenerateBoundFixesVariable) {
-  using solver = particle_swarm<box>;
   box p;
   p.lo = vector<2>(0.75, -1.0);
   p.hi = vector<2>(0.75, 1.0);  // x fixed at 0.75
@@ -298,9 +295,7 @@ TEST(ParticleSwarm, DegenerateBoundFixesVariable) {
 
 // ---- determinism ----
 
-template <class Problem>
-void expect_thread_count_invariant(typename particle_swarm<Problem>::options o, const Problem& p) {
-  using solver = particle_swarm<Problem>;
+void expect_thread_count_invariant(solver::options o, const any_problem& p) {
   o.threads = 1;
   const auto ref = solver(o).solve(p);
   for (const int t : {2, 3, 4}) {
@@ -311,31 +306,31 @@ void expect_thread_count_invariant(typename particle_swarm<Problem>::options o, 
     EXPECT_EQ(s.evaluations, ref.evaluations) << t;
     EXPECT_EQ(s.f, ref.f) << t;  // bit-identical, not approximately equal
     EXPECT_EQ(s.violation, ref.violation) << t;
-    for (int d = 0; d < Problem::num_variables; ++d) EXPECT_EQ(s.x[d], ref.x[d]) << t << " " << d;
+    for (int d = 0; d < p.variable_count(); ++d) EXPECT_EQ(s.x[d], ref.x[d]) << t << " " << d;
   }
 }
 
 TEST(ParticleSwarm, SameSeedSameResultForAnyThreadCount) {
   {
-    particle_swarm<rosenbrock<10>>::options o;
+    solver::options o;
     o.max_iterations = 300;
     o.seed = 11;
     expect_thread_count_invariant(o, rosenbrock<10>{});
   }
   {
-    auto o = particle_swarm<rastrigin<5>>::options::constriction();
+    auto o = solver::options::constriction();
     o.swarm_size = 37;  // not divisible by 2, 3, 4
     o.max_iterations = 300;
     o.seed = 12;
     expect_thread_count_invariant(o, rastrigin<5>{});
   }
   {
-    particle_swarm<circle_line>::options o;
+    solver::options o;
     o.seed = 13;
     expect_thread_count_invariant(o, circle_line{});
   }
   {
-    particle_swarm<nan_on_left_half>::options o;
+    solver::options o;
     o.swarm_size = 3;  // fewer particles than threads: threads are capped at the swarm size
     o.seed = 14;
     expect_thread_count_invariant(o, nan_on_left_half{});
@@ -343,7 +338,6 @@ TEST(ParticleSwarm, SameSeedSameResultForAnyThreadCount) {
 }
 
 TEST(ParticleSwarm, DifferentSeedsDiffer) {
-  using solver = particle_swarm<rosenbrock<2>>;
   solver::options a, b;
   a.max_iterations = b.max_iterations = 20;
   a.seed = 1;
@@ -353,10 +347,9 @@ TEST(ParticleSwarm, DifferentSeedsDiffer) {
 
 // ---- bad input ----
 
-template <class Solver, class Problem>
-void expect_invalid(const typename Solver::options& o, const Problem& p, const std::string& parameter) {
+void expect_invalid(const solver::options& o, const any_problem& p, const std::string& parameter) {
   try {
-    Solver(o).solve(p);
+    solver(o).solve(p);
     ADD_FAILURE() << "no exception for " << parameter;
   } catch (const lvtraj::invalid_input& e) {
     EXPECT_EQ(e.parameter(), parameter) << e.what();
@@ -364,53 +357,52 @@ void expect_invalid(const typename Solver::options& o, const Problem& p, const s
 }
 
 TEST(ParticleSwarm, RejectsBadInput) {
-  using solver = particle_swarm<box>;
   const solver::options good;
   box p;
   p.lo[1] = 2.0;  // > hi[1] = 1
-  expect_invalid<solver>(good, p, "lower_bounds()[1]");  // above upper_bounds()[1]
+  expect_invalid(good, p, "lower_bounds()[1]");  // above upper_bounds()[1]
   p = box{};
   p.hi[0] = inf;
-  expect_invalid<solver>(good, p, "upper_bounds()[0]");
+  expect_invalid(good, p, "upper_bounds()[0]");
   p = box{};
   p.lo[1] = nan;
-  expect_invalid<solver>(good, p, "lower_bounds()[1]");
+  expect_invalid(good, p, "lower_bounds()[1]");
 
   auto o = good;
   o.swarm_size = 0;
-  expect_invalid<solver>(o, box{}, "particle_swarm::options::swarm_size");
+  expect_invalid(o, box{}, "particle_swarm::options::swarm_size");
   o = good;
   o.threads = 0;
-  expect_invalid<solver>(o, box{}, "particle_swarm::options::threads");
+  expect_invalid(o, box{}, "particle_swarm::options::threads");
   o = good;
   o.max_iterations = 0;
-  expect_invalid<solver>(o, box{}, "particle_swarm::options::max_iterations");
+  expect_invalid(o, box{}, "particle_swarm::options::max_iterations");
   o = good;
   o.velocity_clamp = nan;
-  expect_invalid<solver>(o, box{}, "particle_swarm::options::velocity_clamp");
+  expect_invalid(o, box{}, "particle_swarm::options::velocity_clamp");
   o = good;
   o.function_tolerance = -1.0;
-  expect_invalid<solver>(o, box{}, "particle_swarm::options::function_tolerance");
+  expect_invalid(o, box{}, "particle_swarm::options::function_tolerance");
   o = good;
   o.epsilon_max_iterations = -1;
-  expect_invalid<solver>(o, box{}, "particle_swarm::options::epsilon_max_iterations");
+  expect_invalid(o, box{}, "particle_swarm::options::epsilon_max_iterations");
 
-  particle_swarm<circle_line>::options oc;
+  solver::options oc;
+  oc.c_scale.setOnes(1);
   oc.c_scale[0] = 0.0;
-  expect_invalid<particle_swarm<circle_line>>(oc, circle_line{}, "particle_swarm::options::c_scale[0]");
+  expect_invalid(oc, circle_line{}, "particle_swarm::options::c_scale[0]");
 }
 
 TEST(ParticleSwarm, NanEverywhereStopsQuicklyWithEvaluationFailed) {
   for (const int threads : {1, 2}) {
-    using solver = particle_swarm<nan_everywhere>;
     solver::options o;
     o.threads = threads;
     int calls = 0;
-    const auto s = solver(o).solve(nan_everywhere{}, [&](int, double f, double v) {
-      ++calls;
-      EXPECT_EQ(f, inf);
-      EXPECT_EQ(v, inf);
-    });
+    const auto s = solver(o).solve(nan_everywhere{}, progress([&](int, double f, double v) {
+                                     ++calls;
+                                     EXPECT_EQ(f, inf);
+                                     EXPECT_EQ(v, inf);
+                                   }));
     EXPECT_EQ(s.status, solver::status::evaluation_failed);
     EXPECT_EQ(s.iterations, o.max_failed_iterations);
     EXPECT_EQ(calls, s.iterations);
@@ -419,7 +411,6 @@ TEST(ParticleSwarm, NanEverywhereStopsQuicklyWithEvaluationFailed) {
     EXPECT_FALSE(s.feasible);
     EXPECT_EQ(s.f, inf);
   }
-  using solver = particle_swarm<false_everywhere>;
   solver::options o;
   o.max_failed_iterations = 0;
   const auto s = solver(o).solve(false_everywhere{});
@@ -429,7 +420,6 @@ TEST(ParticleSwarm, NanEverywhereStopsQuicklyWithEvaluationFailed) {
 }
 
 TEST(ParticleSwarm, NanOnHalfTheDomainStillConverges) {
-  using solver = particle_swarm<nan_on_left_half>;
   // Behaves like the smooth bowl it is on the valid half: seeds 0..99 all converge, worst |x - 0.5|_inf = 2.4e-10.
   // Asserted: 1e-6.
   for (const std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
@@ -445,78 +435,72 @@ TEST(ParticleSwarm, NanOnHalfTheDomainStillConverges) {
 }
 
 TEST(ParticleSwarm, ExceptionsPropagateWithoutHanging) {
-  using solver = particle_swarm<throws_sometimes>;
   for (const int threads : {1, 2, 3}) {
     solver::options o;
     o.threads = threads;
     EXPECT_THROW(solver(o).solve(throws_sometimes{}), std::runtime_error) << threads;
   }
-  using solver2 = particle_swarm<rosenbrock<2>>;
-  solver2::options o;
+  solver::options o;
   o.threads = 2;
-  EXPECT_THROW(solver2(o).solve(rosenbrock<2>{}, [](int it, double, double) {
+  EXPECT_THROW(solver(o).solve(rosenbrock<2>{}, progress([](int it, double, double) {
                  if (it == 5) throw std::logic_error("stop");
-               }),
+               })),
                std::logic_error);
 }
 
 // ---- progress callback ----
 
 TEST(ParticleSwarm, CallbackOncePerIterationWithNonIncreasingBest) {
-  using solver = particle_swarm<rastrigin<2>>;
   solver::options o;
   o.threads = 2;
   std::vector<double> best;
   int last = 0;
-  const auto s = solver(o).solve(rastrigin<2>{}, [&](int it, double f, double v) {
-    EXPECT_EQ(it, last + 1);
-    last = it;
-    EXPECT_EQ(v, 0.0);
-    best.push_back(f);
-  });
+  const auto s = solver(o).solve(rastrigin<2>{}, progress([&](int it, double f, double v) {
+                                   EXPECT_EQ(it, last + 1);
+                                   last = it;
+                                   EXPECT_EQ(v, 0.0);
+                                   best.push_back(f);
+                                 }));
   ASSERT_EQ(static_cast<int>(best.size()), s.iterations);
   for (std::size_t k = 1; k < best.size(); ++k) EXPECT_LE(best[k], best[k - 1]) << k;
   EXPECT_EQ(best.back(), s.f);
 }
 
 TEST(ParticleSwarm, ConstrainedCallbackNeverGetsWorseUnderDebRules) {
-  using solver = particle_swarm<circle_line>;
   solver::options o;
   const double tol = o.constraint_tolerance;
   double f0 = inf, v0 = inf;
   int calls = 0;
-  const auto s = solver(o).solve(circle_line{}, [&](int, double f, double v) {
-    ++calls;
-    const bool feas0 = v0 <= tol, feas = v <= tol;
-    EXPECT_TRUE(feas || !feas0);  // once feasible, stays feasible
-    if (feas && feas0) {
-      EXPECT_LE(f, f0);
-    }
-    if (!feas && !feas0) {
-      EXPECT_LE(v, v0);
-    }
-    f0 = f;
-    v0 = v;
-  });
+  const auto s = solver(o).solve(circle_line{}, progress([&](int, double f, double v) {
+                                   ++calls;
+                                   const bool feas0 = v0 <= tol, feas = v <= tol;
+                                   EXPECT_TRUE(feas || !feas0);  // once feasible, stays feasible
+                                   if (feas && feas0) {
+                                     EXPECT_LE(f, f0);
+                                   }
+                                   if (!feas && !feas0) {
+                                     EXPECT_LE(v, v0);
+                                   }
+                                   f0 = f;
+                                   v0 = v;
+                                 }));
   EXPECT_EQ(calls, s.iterations);
 }
 
 // ---- problems sized at run time (Eigen::Dynamic, optimize/concepts.hpp) ----
 
 // The swarm's arithmetic does not depend on how the sizes are known: on these 2-variable problems the run-time
-// sized solve gives the same doubles (best x, c, f, violation, counts, personal bests), for both update rules and
-// two threads. (Where Eigen sums a norm in another order for fixed and run-time sizes the last bits may differ:
-// see tests/optimize_gradient.)
+// sized solve (any_problem's, which solves the other tests) gives the same doubles (best x, c, f, violation, counts,
+// personal bests), for both update rules and two threads. (Where Eigen sums a norm in another order for fixed and
+// run-time sizes the last bits may differ: see tests/optimize_gradient.)
 template <class F>
 void expect_same_with_run_time_sizes(const F& fixed, bool constriction) {
-  using dynamic = lvtraj_test::run_time_sized<F, false>;
   using fixed_options = typename particle_swarm<F>::options;
-  using dynamic_options = typename particle_swarm<dynamic>::options;
   auto of = constriction ? fixed_options::constriction() : fixed_options{};
-  auto od = constriction ? dynamic_options::constriction() : dynamic_options{};
+  auto od = constriction ? solver::options::constriction() : solver::options{};
   of.threads = od.threads = 2;
   const auto a = particle_swarm<F>(of).solve(fixed);
-  const auto b = particle_swarm<dynamic>(od).solve(dynamic{});
+  const auto b = solver(od).solve(any_problem(fixed));
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.f, b.f);
   EXPECT_EQ(a.violation, b.violation);
@@ -535,20 +519,19 @@ TEST(ParticleSwarmRunTimeSizes, BitIdenticalToFixedSizes) {
 }
 
 TEST(ParticleSwarmRunTimeSizes, BadSizesAreNamedErrors) {
-  using dynamic = lvtraj_test::run_time_sized<circle_line, false>;
-  const auto expect_invalid = [](const dynamic& p, const particle_swarm<dynamic>::options& o, const char* parameter) {
+  const auto expect_invalid = [](const any_problem& p, const solver::options& o, const char* parameter) {
     try {
-      (void)particle_swarm<dynamic>(o).solve(p);
+      (void)solver(o).solve(p);
       ADD_FAILURE() << "no lvtraj::invalid_input for " << parameter;
     } catch (const lvtraj::invalid_input& e) {
       EXPECT_EQ(e.parameter(), parameter);
     }
   };
-  dynamic p;
+  any_problem p = circle_line{};
   p.lower = Eigen::VectorXd::Zero(3);
   expect_invalid(p, {}, "lower_bounds().size()");
   p.lower = Eigen::VectorXd::Constant(2, -3.0);
-  particle_swarm<dynamic>::options o;
+  solver::options o;
   o.c_scale = Eigen::VectorXd::Ones(2);
   expect_invalid(p, o, "particle_swarm::options::c_scale.size()");
 }
