@@ -35,6 +35,7 @@ if(PROJECT_IS_TOP_LEVEL)
   endif()
   option(LVTRAJ_BUILD_TESTS "Build the GoogleTest suites" ON)
   option(LVTRAJ_BUILD_EXAMPLES "Build the examples" ON)
+  option(LVTRAJ_BUILD_APPS "Build the lvtraj command" ON)
   option(LVTRAJ_BUILD_BENCHMARKS "Build the Google Benchmark suites" OFF)
   # ON: AddressSanitizer + UndefinedBehaviorSanitizer, with float-cast-overflow (a double-to-integer cast out of
   # range), which GCC's "undefined" group leaves out. thread: ThreadSanitizer (scripts/test.sh builds and runs only
@@ -55,6 +56,9 @@ if(PROJECT_IS_TOP_LEVEL)
     add_link_options(-fsanitize=address,undefined,float-cast-overflow)
   endif()
   add_compile_options(-Wall -Wextra -Wpedantic)
+  if(LVTRAJ_BUILD_APPS OR LVTRAJ_BUILD_EXAMPLES)
+    add_subdirectory(apps)  # the programs' support libraries, and the lvtraj command with LVTRAJ_BUILD_APPS
+  endif()
   if(LVTRAJ_BUILD_EXAMPLES)
     add_subdirectory(examples)
   endif()

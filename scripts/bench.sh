@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 scripts/ensure-packages.sh bench
 dir=${LVTRAJ_BENCH_DIR:-build/bench}
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DLVTRAJ_BUILD_BENCHMARKS=ON -DLVTRAJ_BUILD_TESTS=OFF \
-      -DLVTRAJ_BUILD_EXAMPLES=OFF >/dev/null
+      -DLVTRAJ_BUILD_EXAMPLES=OFF -DLVTRAJ_BUILD_APPS=OFF >/dev/null
 cmake --build "$dir" -j2 --target lvtraj_bench
 echo "== machine"
 lscpu | head -20

@@ -9,7 +9,7 @@
 #include <lvtraj/lvtraj.hpp>
 #include <lvtraj/vehicles/ariane5.hpp>
 
-#include "../common/report.hpp"
+#include "support/report.hpp"
 
 namespace {
 

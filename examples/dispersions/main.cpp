@@ -8,7 +8,7 @@
 //   dispersions --samples 1000 --threads 2                      one process (the default)
 //   mpirun -np 4 dispersions --samples 100000 --threads 1       over MPI ranks (built when MPI is found)
 //
-// The runner (chunks, checkpoint and resume, outputs) is examples/common/dispersion_runner: DIR/dispersions.csv
+// The runner (chunks, checkpoint and resume, outputs) is apps/support/dispersion_runner: DIR/dispersions.csv
 // (every sample, sorted by index: identical for any number of ranks and threads, and after a resume),
 // DIR/dispersions.json and three PNG figures.
 #include <array>
@@ -24,7 +24,7 @@
 #include <lvtraj/dispersion/retarget.hpp>
 #include <lvtraj/vehicles/vls_alfa.hpp>
 
-#include "../common/dispersion_runner.hpp"
+#include "support/dispersion_runner.hpp"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include <lvtraj/design/upper_stage.hpp>
 #include <lvtraj/optimize/pso.hpp>
 
-#include "../common/report.hpp"
+#include "support/report.hpp"
 
 namespace {
 

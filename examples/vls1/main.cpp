@@ -8,7 +8,7 @@
 
 #include <lvtraj/lvtraj.hpp>
 
-#include "../common/report.hpp"
+#include "support/report.hpp"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include <lvtraj/mission/hybrid.hpp>
 #include <lvtraj/vehicles/vls_alfa.hpp>
 
-#include "../common/report.hpp"
+#include "support/report.hpp"
 
 namespace {
 

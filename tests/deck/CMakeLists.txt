@@ -134,7 +134,7 @@ injected_orbit.inclination_deg:5.99:6.01;injected_orbit.raan_deg:199.99:200.01;i
 injected_orbit.apogee_altitude_km:799.99:800.01;injected_orbit.inclination_deg:98.593:98.613")
   lvtraj_optimise_figures(ariane5_51deg "payload_kg:16075.05:16077.05;injected_orbit.perigee_altitude_km:259.99:260.01;\
 injected_orbit.apogee_altitude_km:259.99:260.01;injected_orbit.inclination_deg:51.59:51.61")
-  # A steering per phase (examples/lvtraj/phased.cpp): VLS-1's deck with the paper's polynomial pitch up to the end of
+  # A steering per phase (apps/lvtraj/phased.cpp): VLS-1's deck with the paper's polynomial pitch up to the end of
   # the coast and the linear tangent law in stage 4 (examples/missions/vls1_linear_tangent.json). Measured 271.79 kg,
   # coast 314.12 s, 26 iterations. Physics: at least the polynomial pitch's 271.55 kg (the vacuum law in the last
   # burn, the lower pitch re-optimised with it). It is 0.10 kg above the hybrid method's 271.69 kg, which is no bound
@@ -169,7 +169,7 @@ path_constraints.dynamic_pressure_Pa.multiplier:1:10000;injected_orbit.perigee_a
            --out ${_out}/sweep_linear_tangent --no-plots --vary stage4.propellant_kg=800:840:3)
   set_tests_properties(lvtraj_sweep_vls1_linear_tangent PROPERTIES PASS_REGULAR_EXPRESSION
     "820 +271\\.79 +converged.*3 point\\(s\\) in")
-  # An elliptic target on the direct method's shape (examples/lvtraj/elliptic.cpp): VLS-1's deck to 300 x 800 km,
+  # An elliptic target on the direct method's shape (apps/lvtraj/elliptic.cpp): VLS-1's deck to 300 x 800 km,
   # injected at perigee. Measured 307.15 kg (35.6 kg more than the 500 km circle: a lower injection, the apogee raised
   # by the injection speed), 15 iterations, as measured with the type-list vehicle (307.15 kg). Tolerances
   # as for the path constraints below (0.1 kg: ten times the payload noise); 10 m of perigee and apogee: the
@@ -190,7 +190,7 @@ injected_orbit.apogee_altitude_km:799.99:800.01")
            --set "mission.target={\"type\": \"elliptic\", \"perigee_altitude_km\": 300, \"apogee_altitude_km\": 800, \"injection\": \"free\"}")
   set_tests_properties(lvtraj_optimise_elliptic_free PROPERTIES PASS_REGULAR_EXPRESSION
     "mission.target = \"elliptic\": must be a circular target, or an elliptic one injected at_perigee")
-  # Path constraints (examples/lvtraj/path.cpp): VLS-1's deck with q <= 66 kPa, 92 % of its free optimum's 71.8 kPa and
+  # Path constraints (apps/lvtraj/path.cpp): VLS-1's deck with q <= 66 kPa, 92 % of its free optimum's 71.8 kPa and
   # above the 62.3 kPa the polynomial pitch can reach (docs/mission.md "Path constraints"), and a heat-flux limit 20
   # times its peak. Measured: 266.90 kg (4.65 kg less than without the limit), q on the limit with multiplier 134 kg,
   # the heat flux inactive (multiplier 0). Tolerances: 0.1 kg is ten times the solver's payload noise

@@ -2,7 +2,7 @@
 # fields docs/paper.md documents, and the PNG figures.
 lvtraj_add_test(test_output_files output_files_test.cpp)  # io::staged_outputs: all-or-nothing output files
 
-if(NOT LVTRAJ_BUILD_EXAMPLES)
+if(NOT LVTRAJ_BUILD_EXAMPLES OR NOT TARGET lvtraj_command)
   return()
 endif()
 find_package(nlohmann_json 3 REQUIRED)

@@ -19,7 +19,8 @@
 #include <string>
 #include <thread>
 
-#include <lvtraj/deck/parse.hpp>
+#include <lvtraj/deck/description.hpp>
+#include <lvtraj/deck/reader.hpp>
 
 #include "direct.hpp"
 #include "optimise.hpp"
@@ -127,7 +128,7 @@ std::string mission_line(const deck::description& d) {
 }
 
 int optimise(const std::string& file, const std::vector<std::string>& sets, const output_request& request) {
-  const auto d = deck::load(file, sets);
+  const auto d = lvtraj_command::load(file, sets);
   require_supported(d);
   const auto& m = d.mission;
   example::cli where;  // the examples' output checks: the directory and gnuplot, before any work

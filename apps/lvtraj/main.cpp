@@ -19,12 +19,12 @@
 #include <CLI/CLI.hpp>
 
 #include <lvtraj/deck/build.hpp>
-#include <lvtraj/deck/parse.hpp>
+#include <lvtraj/deck/description.hpp>
 #include <lvtraj/dynamics/inertial_orbit_plane.hpp>
 #include <lvtraj/dynamics/orbital_elements.hpp>
 #include <lvtraj/simulate/fly.hpp>
 
-#include "../common/dispersion_runner.hpp"
+#include "support/dispersion_runner.hpp"
 #include "optimise.hpp"
 #include "phased.hpp"
 
@@ -56,7 +56,7 @@ int fly_and_print(const deck::description& d, const deck::deck_vehicle& v, const
 }
 
 int fly(const std::string& file, const std::vector<std::string>& sets) {
-  const auto d = deck::load(file, sets);
+  const auto d = lvtraj_command::load(file, sets);
   const auto v = deck::make_vehicle(d.vehicle);
   const auto env = deck::make_environment(d.environment);
   std::printf("%s: %zu stage(s), %zu booster group(s), lift-off mass %.3f kg, payload %.3f kg; steering %s\n", file.c_str(),

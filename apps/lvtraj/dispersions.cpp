@@ -2,7 +2,7 @@
 // last stage) with the deck's `dispersions` section (docs/deck.md), on the deck's sequence vehicle: the nominal
 // (dispersion/nominal.hpp: the direct method's maximum payload, the fixed-payload pitch program at that less the
 // deck's reserve, mode (i) from the last stage's ignition), then every sample re-targeted from there
-// (dispersion/retarget.hpp), run by examples/common/dispersion_runner (one process, or MPI ranks under mpirun).
+// (dispersion/retarget.hpp), run by apps/support/dispersion_runner (one process, or MPI ranks under mpirun).
 // Its own translation unit: the problems on the dispersed atmosphere are ~1 min of compile.
 #include <array>
 #include <chrono>
@@ -16,11 +16,15 @@
 #include <lvtraj/dispersion/nominal.hpp>
 #include <lvtraj/dispersion/retarget.hpp>
 
-#include "../common/dispersion_runner.hpp"
+#include "support/dispersion_runner.hpp"
 #include "direct.hpp"
 #include "optimise.hpp"
 
 namespace lvtraj_command {
+
+lvtraj::deck::description load(const std::string& file, const std::vector<std::string>& sets) {
+  return lvtraj::deck::load(file, sets);
+}
 
 namespace {
 

@@ -17,10 +17,13 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <lvtraj/dispersion/campaign.hpp>
+
+namespace CLI {
+class App;  // CLI11's application (CLI/CLI.hpp), included by the runner and its callers' .cpp files
+}  // namespace CLI
 
 namespace example::dispersion_runner {
 

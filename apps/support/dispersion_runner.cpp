@@ -1,6 +1,8 @@
 // The Monte Carlo campaign runner (dispersion_runner.hpp): one process, or MPI ranks with rank 0 coordinating.
 #include "dispersion_runner.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <array>
 #include <charconv>

@@ -18,9 +18,10 @@
 #include <thread>
 #include <vector>
 
-#include <lvtraj/deck/parse.hpp>
+#include <lvtraj/deck/description.hpp>
+#include <lvtraj/deck/reader.hpp>
 
-#include "../common/report.hpp"
+#include "support/report.hpp"
 #include "optimise.hpp"
 
 namespace lvtraj_command {
@@ -106,7 +107,7 @@ int sweep(const std::string& file, const std::vector<std::string>& sets, const s
       point_sets.push_back(v.key + "=" + example::full_precision(p.values.back()));
     }
     try {
-      p.deck = lvtraj::deck::load(file, point_sets);
+      p.deck = lvtraj_command::load(file, point_sets);
       require_supported(p.deck);
     } catch (const deck_error& e) {
       std::string at;

@@ -13,7 +13,7 @@
 #include <lvtraj/mission/problem.hpp>
 #include <lvtraj/mission/solve.hpp>
 
-#include "../common/report.hpp"
+#include "support/report.hpp"
 #include "optimise.hpp"
 #include "path_limits.hpp"
 #include "summary.hpp"

@@ -12,7 +12,7 @@
 #include <lvtraj/dynamics/orbital_elements.hpp>
 #include <lvtraj/earth/spherical.hpp>
 
-#include "../common/report.hpp"
+#include "support/report.hpp"
 #include "optimise.hpp"
 
 namespace lvtraj_command {

@@ -14,7 +14,7 @@
 #include <lvtraj/mission/max_payload.hpp>
 #include <lvtraj/mission/trade_factors.hpp>
 
-#include "../common/report.hpp"
+#include "support/report.hpp"
 #include "optimise.hpp"
 #include "path_limits.hpp"
 #include "summary.hpp"

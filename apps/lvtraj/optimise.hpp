@@ -1,5 +1,5 @@
 #pragma once
-// `lvtraj optimise DECK`, `lvtraj sweep DECK` and `lvtraj dispersions DECK` (examples/lvtraj/optimise.cpp, hybrid.cpp,
+// `lvtraj optimise DECK`, `lvtraj sweep DECK` and `lvtraj dispersions DECK` (apps/lvtraj/optimise.cpp, hybrid.cpp,
 // path.cpp, elliptic.cpp, elements.cpp, inclined.cpp, phased.cpp, sweep.cpp, dispersions.cpp: each problem shape is its own translation unit, ~15-30 s of
 // compile; sweep.cpp instantiates none, it calls solve()).
 #include <cmath>
@@ -49,6 +49,10 @@ struct figure_name {
   const char* objective;
 };
 figure_name figure_of(const lvtraj::deck::description& d);
+/// The deck `file` with the `--set` assignments applied, parsed and checked (deck::load; dispersions.cpp compiles the
+/// parser, so no other unit of the command does).
+/// \throws lvtraj::deck::deck_error for a bad deck or assignment, naming its JSON path
+lvtraj::deck::description load(const std::string& file, const std::vector<std::string>& sets);
 
 /// Refuses a mission outside the supported shapes by its JSON path (before any flight).
 /// \throws lvtraj::deck::deck_error naming the path, the value and the supported set
