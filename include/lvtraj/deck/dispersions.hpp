@@ -1,6 +1,7 @@
 #pragma once
-/// \file A deck's `dispersions` section (deck/parse.hpp, docs/deck.md) as the campaign's dispersion set for the
-/// deck's sequence vehicle (dispersion/vehicle.hpp): its stages are run-time data held in the sequence's capacity.
+/// \file A deck's `dispersions` section (deck/read_dispersions.hpp, docs/deck.md) as the campaign's dispersion set
+/// for the deck's sequence vehicle (dispersion/vehicle.hpp): its stages are run-time data held in the sequence's
+/// capacity.
 #include <algorithm>
 #include <cstddef>
 
