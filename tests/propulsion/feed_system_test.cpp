@@ -1,3 +1,5 @@
+// Feed systems (propulsion/feed_system.hpp: pump, gas generator, staged combustion, pressure feed), tanks and
+// liquid stages built from their components: power balances, masses and named errors for bad input.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,7 @@
 #include <string>
 
 #include "l75_design.hpp"
-#include "lvtraj/propulsion/cea_lox_lh2.hpp"
+#include "lvtraj/propulsion/cea/cea_lox_lh2.hpp"
 #include "../simulate/expect_rejected.hpp"
 
 namespace {

@@ -1,11 +1,13 @@
+// The thrust chamber (propulsion/nozzle.hpp) on the CEA tables: thrust from mass flow, c* and C_F, the kernel engine
+// it builds, flow separation, published engines' Isp and named errors for bad input.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "lvtraj/propulsion/cea_lox_lh2.hpp"
-#include "lvtraj/propulsion/cea_lox_rp1.hpp"
+#include "lvtraj/propulsion/cea/cea_lox_lh2.hpp"
+#include "lvtraj/propulsion/cea/cea_lox_rp1.hpp"
 #include "lvtraj/propulsion/nozzle.hpp"
 #include "../simulate/expect_rejected.hpp"
 

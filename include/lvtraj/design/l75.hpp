@@ -1,6 +1,6 @@
 #pragma once
 /// \file The base design of VLS-Alfa's upper stage, light to include (no trajectory).
-#include "lvtraj/propulsion/cea_lox_ethanol.hpp"
+#include "lvtraj/propulsion/cea/cea_lox_ethanol.hpp"
 #include "lvtraj/vehicle/stage_design.hpp"
 
 namespace lvtraj::design {

@@ -1,16 +1,16 @@
 #pragma once
 /// \file Every propellant pair's CEA data, found by name (for run-time configuration). Include a single
-/// cea_<pair>.hpp instead when the pair is known at compile time: only what is used is compiled.
+/// cea/cea_<pair>.hpp instead when the pair is known at compile time: only what is used is compiled.
 #include <array>
 #include <string>
 #include <string_view>
 
-#include "lvtraj/propulsion/cea_ap_al_htpb.hpp"
-#include "lvtraj/propulsion/cea_lox_ch4.hpp"
-#include "lvtraj/propulsion/cea_lox_ethanol.hpp"
-#include "lvtraj/propulsion/cea_lox_lh2.hpp"
-#include "lvtraj/propulsion/cea_lox_rp1.hpp"
-#include "lvtraj/propulsion/cea_n2o4_udmh.hpp"
+#include "lvtraj/propulsion/cea/cea_ap_al_htpb.hpp"
+#include "lvtraj/propulsion/cea/cea_lox_ch4.hpp"
+#include "lvtraj/propulsion/cea/cea_lox_ethanol.hpp"
+#include "lvtraj/propulsion/cea/cea_lox_lh2.hpp"
+#include "lvtraj/propulsion/cea/cea_lox_rp1.hpp"
+#include "lvtraj/propulsion/cea/cea_n2o4_udmh.hpp"
 
 namespace lvtraj::propulsion {
 

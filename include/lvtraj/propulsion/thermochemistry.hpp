@@ -1,6 +1,6 @@
 #pragma once
 /// \file Rocket thermochemistry from NASA CEA: tables generated with rocketcea (scripts/cea/generate_tables.py, one
-/// header cea_<pair>.hpp per propellant pair) and interpolated smoothly.
+/// header cea/cea_<pair>.hpp per propellant pair) and interpolated smoothly.
 ///
 /// The interpolant is the tensor product, per axis, of uniform cubic Hermite splines with central-difference
 /// slopes (Catmull-Rom; Fritsch & Carlson's "cubic Hermite" with the three-point derivative), in ln Pc, MR and
@@ -59,8 +59,9 @@ struct grid_axis {
   }
 };
 
-/// A propellant pair's CEA data (generated: see cea_<pair>.hpp). 2-D arrays are [Pc][MR], 3-D ones [Pc][MR][eps];
-/// per-expansion arrays are indexed by expansion, nullptr where CEA has no data (frozen with condensed Al2O3).
+/// A propellant pair's CEA data (generated: see cea/cea_<pair>.hpp). 2-D arrays are [Pc][MR], 3-D ones
+/// [Pc][MR][eps]; per-expansion arrays are indexed by expansion, nullptr where CEA has no data (frozen with
+/// condensed Al2O3).
 struct cea_table {
   const char* name;                 ///< "LOX/LH2"
   grid_axis chamber_pressure;       ///< Pc [Pa]
