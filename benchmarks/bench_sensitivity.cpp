@@ -2,7 +2,7 @@
 // differences they replace, with Eigen's AutoDiffScalar<Matrix<double, n, 1>> (the library's) and with a small dual
 // type of our own (benchmarks/baselines/dual.hpp); and the optimisations with exact derivatives against finite
 // differences, in one run: VLS-1's direct method from the paper's Table 3 point (1st formulation) and the
-// transfer-orbit mission (vehicles/gto_demo.hpp, 12 and 20 variables) from its crude start, one thread.
+// transfer-orbit mission (missions/gto_demo.hpp, 12 and 20 variables) from its crude start, one thread.
 #include <cmath>
 
 #include "baselines/dual.hpp"  // the alternative measured: a small dual type of our own
@@ -10,7 +10,7 @@
 #include <lvtraj/mission/max_payload.hpp>
 #include <lvtraj/mission/sensitivity.hpp>
 #include <lvtraj/mission/solve.hpp>
-#include <lvtraj/vehicles/gto_demo.hpp>
+#include <lvtraj/missions/gto_demo.hpp>
 #include <lvtraj/vehicles/vls1.hpp>
 
 namespace {
@@ -111,7 +111,7 @@ void BM_maximise_payload(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-namespace gto = lvtraj::vehicles::gto_demo;
+namespace gto = lvtraj::missions::gto_demo;
 template <std::size_t N>
 gto::problem_of<N> make_gto() {
   return gto::make_problem<N>(gto::transfer_orbit(gto::target_raan_deg, gto::target_arg_perigee_deg));

@@ -22,7 +22,7 @@ namespace lvtraj_command {
 
 /// The deck's table family (deck_angle_table or deck_plane_table) as a steering part: the deck's bounds, the
 /// padding's entries fixed; typical moves of 10 deg for a pitch node and 1 deg for a yaw node or the azimuth (the
-/// GTO demonstrator's sizes, vehicles/gto_demo.hpp: pitch moves by tens of degrees, yaw by a few).
+/// GTO demonstrator's sizes, missions/gto_demo.hpp: pitch moves by tens of degrees, yaw by a few).
 template <class Table>
 using table_program = lvtraj::mission::law_program<Table, lvtraj::deck::padded_table<Table>>;
 

@@ -18,6 +18,7 @@
 #include "lvtraj/deck/dispersions.hpp"
 #include "lvtraj/deck/parse.hpp"
 #include "lvtraj/dynamics/inertial_orbit_plane.hpp"
+#include "lvtraj/missions/gto_demo.hpp"
 #include "lvtraj/simulate/fly.hpp"
 #include "lvtraj/vehicles/ariane5.hpp"
 #include "lvtraj/vehicles/gto_demo.hpp"
@@ -85,7 +86,7 @@ TEST(Deck, PaperDecksFlyBitIdenticalToTheTypeLists) {
 // (its two booster groups as 4 and 2 identical boosters) under the 5-node table, padded to the deck's 8 nodes
 // (the padding repeats the last node: the same angles), flies the same bits.
 TEST(Deck, GtoDeckIsTheDemonstratorAtItsCrudeStart) {
-  namespace gto = vehicles::gto_demo;
+  namespace gto = missions::gto_demo;
   const auto p = gto::make_problem(gto::transfer_orbit(gto::target_raan_deg, gto::target_arg_perigee_deg));
   const auto x = gto::crude_start(p);
   const auto typed_table = control::angle_table<gto::nodes>::from_parameters(gto::node_times, std::span<const double>(x.data() + 1, 2 * gto::nodes),
@@ -96,7 +97,7 @@ TEST(Deck, GtoDeckIsTheDemonstratorAtItsCrudeStart) {
     EXPECT_EQ(deck_table.pitch[k], typed_table.pitch[k]) << k;
     EXPECT_EQ(deck_table.time[k], typed_table.time[k]) << k;
   }
-  expect_flies_like("gto_demo.json", gto::make(), gto::environment(), typed_table, deck_table);
+  expect_flies_like("gto_demo.json", vehicles::gto_demo::make(), vehicles::gto_demo::environment(), typed_table, deck_table);
 }
 
 TEST(Deck, PaperDecksHoldThePapersNumbers) {

@@ -1,6 +1,6 @@
 #pragma once
 // Exact derivatives of a flight (mission/sensitivity.hpp) against central differences of whole flights, and the
-// transfer-orbit mission (vehicles/gto_demo.hpp) optimised with either: shared by sensitivity_test.cpp (VLS-1,
+// transfer-orbit mission (missions/gto_demo.hpp) optimised with either: shared by sensitivity_test.cpp (VLS-1,
 // Ariane 5, the 5-node transfer orbit), gto_test.cpp (the 9-node transfer orbit) and hybrid_sensitivity_test.cpp
 // (the hybrid method's two problems).
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 
 #include "lvtraj/mission/sensitivity.hpp"
 #include "lvtraj/mission/solve.hpp"
-#include "lvtraj/vehicles/gto_demo.hpp"
+#include "lvtraj/missions/gto_demo.hpp"
 
 namespace lvtraj::derivative_checks {
 
@@ -69,7 +69,7 @@ void expect_central_differences_agree(const Problem& p, const typename Problem::
   }
 }
 
-namespace gto = vehicles::gto_demo;
+namespace gto = missions::gto_demo;
 
 /// The N-node transfer-orbit mission at a point off the crude start where every variable moves the flight and a
 /// central difference fits inside the bounds: 300 s of launch delay, 2 deg of yaw at the nodes before the core's

@@ -1,6 +1,7 @@
-// The transfer-orbit mission: a two-stage vehicle with ground-lit and air-lit strap-ons (vehicles/gto_demo.hpp)
-// from Kourou to a 250 x 35786 km, 6 deg transfer orbit with all five elements given, maximum final mass with a
-// fixed payload, optimised from a crude start (straight-line pitch, no yaw, upper stage burnt to depletion).
+// The transfer-orbit mission (missions/gto_demo.hpp): a two-stage vehicle with ground-lit and air-lit strap-ons
+// (vehicles/gto_demo.hpp) from Kourou to a 250 x 35786 km, 6 deg transfer orbit with all five elements given,
+// maximum final mass with a fixed payload, optimised from a crude start (straight-line pitch, no yaw, upper stage
+// burnt to depletion).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,12 +10,14 @@
 
 #include "central_differences.hpp"
 #include "lvtraj/mission/solve.hpp"
+#include "lvtraj/missions/gto_demo.hpp"
 #include "lvtraj/vehicles/gto_demo.hpp"
 
 namespace {
 
 using namespace lvtraj;
-namespace gto = vehicles::gto_demo;
+namespace gto = missions::gto_demo;
+namespace gto_vehicle = vehicles::gto_demo;
 using units::deg;
 
 TEST(GtoDemo, AllFiveElementsFromACrudeStart) {
@@ -47,12 +50,12 @@ TEST(GtoDemo, AllFiveElementsFromACrudeStart) {
     int air_lit_ignitions = 0;
     for (const auto& ev : f.events())
       if (ev.kind == vehicle::event_kind::ignition && ev.element == 0 && ev.member == 2 &&
-          std::abs(ev.t - gto::air_lit_ignition) < 1e-9)  // a sum of sub-phase durations: roundoff
+          std::abs(ev.t - gto_vehicle::air_lit_ignition) < 1e-9)  // a sum of sub-phase durations: roundoff
         ++air_lit_ignitions;
     EXPECT_EQ(air_lit_ignitions, 1);
     EXPECT_EQ(f.events()[f.events().size() - 2].kind, vehicle::event_kind::cutoff);
   }
-  const double margin = mission::final_burn_variable<gto::upper_index>::margin(p.vehicle_at(s.x));
+  const double margin = mission::final_burn_variable<gto_vehicle::upper_index>::margin(p.vehicle_at(s.x));
   EXPECT_GE(margin, 0.0);
   std::printf("%s\ninjected %.3f x %.3f km, i %.4f deg, RAAN %.4f deg, argp %.4f deg, true anomaly %.3f deg; "
               "launch delay %.1f s, margin %.1f kg\n",

@@ -67,11 +67,11 @@ TEST(FlightSensitivities, Ariane5MatchesCentralDifferences) {
   expect_central_differences_agree(p, x, h);
 }
 
-// The transfer-orbit mission (vehicles/gto_demo.hpp: launch delay, 5 pitch and 5 yaw nodes, the upper stage's
+// The transfer-orbit mission (missions/gto_demo.hpp: launch delay, 5 pitch and 5 yaw nodes, the upper stage's
 // cut-off; five elements; maximum final mass), at a point off the crude start with yaw and a cut-off before
 // depletion (central_differences.hpp; gto_test.cpp checks the 9-node table there).
 TEST(FlightSensitivities, TransferOrbitMatchesCentralDifferences) {
-  derivative_checks::expect_transfer_orbit_matches_central_differences<vehicles::gto_demo::nodes>();
+  derivative_checks::expect_transfer_orbit_matches_central_differences<missions::gto_demo::nodes>();
 }
 
 }  // namespace
@@ -132,7 +132,7 @@ TEST(FlightSensitivities, Vls1OptimiserWithExactDerivativesFindsTheSamePayload) 
 }
 
 TEST(FlightSensitivities, TransferOrbitOptimiserWithExactDerivatives) {
-  derivative_checks::expect_transfer_orbit_optima_agree<vehicles::gto_demo::nodes>();
+  derivative_checks::expect_transfer_orbit_optima_agree<missions::gto_demo::nodes>();
 }
 
 TEST(FlightSensitivities, Vls1ConvergesBelowTheFiniteDifferenceNoiseAtRtol1e12) {
