@@ -148,7 +148,7 @@ TYPED_TEST(FlightAllocation, DenseOutputReservesItsSamplesOnce) {
     samples = res.samples.size();
   });
   EXPECT_GT(samples, 600u);
-  EXPECT_EQ(n, 1) << "simulate/fly.hpp: 'the sample vector is reserved once, up front'";
+  EXPECT_EQ(n, 1) << "simulate/sampler.hpp: 'the sample vector is reserved once, up front'";
 }
 
 TEST(Allocation, MaxPayloadEvaluateAllocatesNothing) {

@@ -6,17 +6,19 @@
 /// step of a sub-phase is shortened to land exactly on its end, so no step straddles an ignition, a burnout, a
 /// jettison or a coast end; the event's jettison is then applied to the mass and the next sub-phase starts. A
 /// fairing jettison and the steering law's `breakpoints()` (if it has them: the pitch program's knots) are landed
-/// on the same way. A fairing whose jettison time is at or before a phase start is jettisoned there. A fairing on
-/// the heat-flux rule (vehicle/vehicle.hpp) is watched at every step end; the step in which q V_rel falls through
-/// the limit is re-taken to the crossing time, located on the step's interpolant, and the jettison lands there.
-/// The flight stops with a status on ground impact, a non-finite state, a collapsed step, the step limit or the
-/// sample limit.
+/// on the same way. A fairing whose jettison time is at or before a phase start is jettisoned there. The flight
+/// stops with a status on ground impact, a non-finite state, a collapsed step, the step limit or the sample limit.
+///
+/// Observers: the loop shows every accepted step (simulate/path.hpp's step_ends) to plain member objects, each
+/// called at fixed points and inlined, a no-op where its feature is off: the fairing rule
+/// (simulate/fairing_rule.hpp, whose heat-flux crossing re-takes the step to end there), the path-peak tracker
+/// (simulate/observe_path_peaks.hpp, also told where a smooth stretch ends), the sampler (simulate/sampler.hpp,
+/// also fed at both ends of every sub-phase) and the kink predictor (simulate/kink_predictor.hpp).
 ///
 /// Step control: the step size comes from options.controller (the PI controller of
 /// simulate/step_control.hpp by default), and, with options.land_on_atmosphere_kinks, a step that would cross an
-/// altitude where the atmosphere has a kink (`kinks()`: US76's layer bases) is shortened to end there, the crossing
-/// time predicted from the radial speed and its change over the last step; a step so shortened, like one shortened
-/// to a boundary, leaves the controller's proposal for the next one. Steps are taken out of place from the saved
+/// altitude where the atmosphere has a kink is shortened to end there; a step so shortened, like one shortened to
+/// a boundary, leaves the controller's proposal for the next one. Steps are taken out of place from the saved
 /// previous state, so an accepted step is not copied back.
 ///
 /// Steering: the law sees the running sub-phase index and the sub-phase's start time in its context; at every
@@ -30,20 +32,13 @@
 /// goes back to the Cartesian chart there (`singular()`). Event and final states are reported in the
 /// formulation's coordinates all the same.
 ///
-/// Allocation: without dense output, a flight allocates nothing (the stepper, states and event table are fixed
-/// size). With `options.sample_interval > 0` the sample vector is reserved once, up front (at most
-/// `options.max_samples`); samples are taken every interval after the start and at both ends of every sub-phase
-/// (so plotted phases join), and the flight stops with status sample_limit once max_samples are recorded.
-///
-/// Path peaks (`options.track_path_peaks`, simulate/path.hpp): the path quantities are measured at every step end
-/// and their maxima refined between steps; fixed-size scratch, no allocation.
+/// Allocation: without dense output, a flight allocates nothing (the stepper, states, event table and observers
+/// are fixed size); with it, the sample vector is reserved once, up front (simulate/sampler.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <numbers>
 #include <optional>
-#include <span>
 #include <tuple>
 #include <type_traits>
 #include <boost/hana.hpp>
@@ -51,37 +46,19 @@
 #include "lvtraj/control/steering.hpp"
 #include "lvtraj/dynamics/cartesian.hpp"
 #include "lvtraj/dynamics/environment.hpp"
-#include "lvtraj/dynamics/orbital_elements.hpp"
+#include "lvtraj/simulate/fairing_rule.hpp"
+#include "lvtraj/simulate/initial_condition.hpp"
+#include "lvtraj/simulate/kink_predictor.hpp"
+#include "lvtraj/simulate/observe_path_peaks.hpp"
 #include "lvtraj/simulate/options.hpp"
 #include "lvtraj/simulate/path.hpp"
 #include "lvtraj/simulate/result.hpp"
 #include "lvtraj/simulate/rhs.hpp"
+#include "lvtraj/simulate/sampler.hpp"
 #include "lvtraj/simulate/step_log.hpp"
 #include "lvtraj/vehicle/vehicle.hpp"
 
 namespace lvtraj::simulate {
-
-/// Where and when a flight starts, if not on the pad at t = 0 with zero speed relative to the Earth.
-/// With `first_phase = 0` the flight starts at the first sub-phase with the vehicle's lift-off mass (state.mass
-/// is ignored). With `first_phase = k > 0` it resumes a flight at the start of the vehicle's k-th sub-phase
-/// (counted over all elements from 0) with the state's mass, e.g. from an event of an earlier flight: the
-/// hybrid method flies the atmospheric part once and the vacuum part many times from there.
-/// \tparam Scalar double; a dual number where the start carries derivatives (simulate/sensitivity.hpp)
-template <class Scalar>
-struct basic_initial_condition {
-  Scalar time = 0.0;                               ///< [s] since lift-off (the steering law's clock)
-  dynamics::basic_cartesian_state<Scalar> state{};  ///< inertial position and velocity, and the mass when resuming
-  std::size_t first_phase = 0;                     ///< sub-phase to start at
-};
-using initial_condition = basic_initial_condition<double>;
-
-/// Inertial state of a vehicle standing on the pad at t = 0: position on the sphere, velocity omega_E x r.
-[[nodiscard]] inline dynamics::cartesian_state on_pad(const earth::spherical& planet, const earth::site& s, double mass) {
-  const double r = planet.radius() + s.altitude;
-  const Eigen::Vector3d R(r * std::cos(s.latitude) * std::cos(s.longitude), r * std::cos(s.latitude) * std::sin(s.longitude),
-                          r * std::sin(s.latitude));
-  return {R, Eigen::Vector3d(-planet.rotation_rate() * R[1], planet.rotation_rate() * R[0], 0.0), mass};
-}
 
 namespace detail {
 
@@ -92,12 +69,6 @@ concept has_startup_chart = requires(const dynamics::cartesian_state& c, const e
                                      const Eigen::Matrix<double, F::size, 1>& x) {
   { F::regular(c, e, 1.0) } -> std::same_as<bool>;
   { F::singular(x, 1.0) } -> std::same_as<bool>;
-};
-
-/// An atmosphere that lists the altitudes of its kinks (atmosphere/concepts.hpp).
-template <class A>
-concept has_kinks = requires(const A& a) {
-  { a.kinks() } -> std::convertible_to<std::span<const double>>;
 };
 
 template <class Formulation, class Stepper, class Vehicle, class Atmosphere, class Steering>
@@ -118,7 +89,8 @@ class flight {
 
   flight(const Vehicle& v, const dynamics::environment<Atmosphere>& env, const Steering& s, const options& o)
       : vehicle_(v), env_(env), steering_(s), opt_(o),
-        stepper_(Stepper::template make<state_type>(o.absolute_tolerance, o.relative_tolerance, o.controller)) {}
+        stepper_(Stepper::template make<state_type>(o.absolute_tolerance, o.relative_tolerance, o.controller)),
+        fairing_(v.payload_fairing), sampler_(o.sample_interval, o.max_samples) {}
 
   result_type run(const std::optional<initial_condition>& ic) {
     const double m0 = vehicle_.liftoff_mass();
@@ -131,24 +103,16 @@ class flight {
     if constexpr (has_startup_chart<Formulation>) startup_ = !Formulation::regular(c0, env_.planet, opt_.planet_fixed_min_horizontal_speed);
     if (startup_) dynamics::cartesian::from_cartesian(c0, t_, env_.planet, x_);
     else Formulation::from_cartesian(c0, t_, env_.planet, x_);
-    r_ = c0.position.norm();
-    r_dot_ = c0.position.dot(c0.velocity) / r_;
-    r_ddot_ = 0.0;
+    const double r0 = c0.position.norm();
+    kinks_.start(r0, c0.position.dot(c0.velocity) / r0);
     if constexpr (requires { steering_.initial_extra(); }) {  // else initial_extra_at(), when the first phase starts
       const auto e = steering_.initial_extra();
       for (int j = 0; j < Steering::extra_states; ++j) x_[Formulation::size + j] = e[j];
     }
     dt_ = opt_.initial_step;
-    fairing_armed_ = first_phase_ > 0;  // a resumed flight counts the heat-flux peak as passed
-    if (opt_.track_path_peaks) res_.peaks.emplace();
-    if (opt_.sample_interval > 0.0) {
-      sample_origin_ = t_;  // the start itself is sampled as the first phase's start
-      intervals_sampled_ = 0;
-      // clamped in double before the cast (the quotient may exceed any integer, e.g. a 1e300 s coast)
-      const double wanted = estimated_duration() / opt_.sample_interval + 4.0 * Vehicle::max_events;
-      const double cap = static_cast<double>(opt_.max_samples);
-      res_.samples.reserve(static_cast<std::size_t>(wanted < cap ? wanted : cap));  // NaN or inf: the cap
-    }
+    fairing_.start(first_phase_ > 0);
+    peaks_.start(opt_.track_path_peaks, res_.peaks);
+    if (sampler_.enabled()) sampler_.start(t_, estimated_duration(), 4.0 * Vehicle::max_events, res_.samples);
     record(first_phase_ == 0 ? vehicle::event_kind::liftoff : vehicle::event_kind::resume, -1, 0, 0.0);
 
     int element = 0;
@@ -183,9 +147,11 @@ class flight {
     return d;
   }
 
-  [[nodiscard]] dynamics::cartesian_state inertial() const {
-    return startup_ ? dynamics::cartesian::to_cartesian(x_, t_, env_.planet) : Formulation::to_cartesian(x_, t_, env_.planet);
+  /// The inertial state of a state of the current chart at t.
+  [[nodiscard]] dynamics::cartesian_state cartesian_of(const state_type& x, double t) const {
+    return startup_ ? dynamics::cartesian::to_cartesian(x, t, env_.planet) : Formulation::to_cartesian(x, t, env_.planet);
   }
+  [[nodiscard]] dynamics::cartesian_state inertial() const { return cartesian_of(x_, t_); }
   [[nodiscard]] state_type formulation_state() const {
     if (!startup_) return x_;
     state_type y = x_;
@@ -214,7 +180,7 @@ class flight {
     pending_drop_ = 0.0;
     phase_start_ = t_;
     start_steering(ph);
-    if (opt_.sample_interval > 0.0 && !push_sample(observe(inertial(), t_, ph, x_))) return;  // phase start
+    if (!sample_here(ph)) return;  // phase start
     const double t_start = t_, m_start = mass(), t_end = t_ + ph.duration;
     double jettisoned = 0.0;
     // The mass flow is constant within a sub-phase, so its mass is exact: m = m_start - mdot (t - t_start), not the
@@ -231,19 +197,17 @@ class flight {
     if constexpr (requires { steering_.breakpoints(); })
       for (const double b : steering_.breakpoints())
         if (b > t_ && b < t_end) cuts[n++] = b;
-    const auto& fairing = vehicle_.payload_fairing;
-    const bool fairing_here = fairing.mass > 0.0 && !fairing_gone_ && fairing.jettison_time < t_end;
-    if (fairing_here && fairing.jettison_time > t_) cuts[n++] = fairing.jettison_time;
+    const double fairing_time = vehicle_.payload_fairing.jettison_time;
+    const bool fairing_here = fairing_.on_before(t_end);
+    if (fairing_here && fairing_time > t_) cuts[n++] = fairing_time;
     for (std::size_t i = 1; i < n; ++i)  // insertion sort of a handful of times
       for (std::size_t j = i; j > 0 && cuts[j] < cuts[j - 1]; --j) std::swap(cuts[j], cuts[j - 1]);
     for (std::size_t i = 0; i <= n && res_.status == status::ok; ++i) {
       // at a phase boundary or at 0 too; on the heat-flux rule, only if the flux is already down
-      if (fairing_here && !fairing_gone_ && fairing.jettison_time <= t_ &&
-          (!fairing.on_heat_flux() || (fairing_armed_ && measure(x_, t_, ph).heat_flux() <= fairing.heat_flux_limit)))
-        drop_fairing();
+      if (fairing_here && fairing_.due_at(t_, [&] { return measure(x_, t_, ph).heat_flux(); })) drop_fairing();
       const double cut = i < n ? cuts[i] : t_end;
       integrate_to(cut, ph);
-      while (res_.status == status::ok && fairing_due_) {  // stopped on the heat-flux crossing: drop it, go on
+      while (res_.status == status::ok && fairing_.due()) {  // stopped on the heat-flux crossing: drop it, go on
         exact_mass(t_ - t_start);
         drop_fairing();
         integrate_to(cut, ph);
@@ -253,7 +217,7 @@ class flight {
     }
     if (res_.status != status::ok) return;
     record(ph.end, element, ph.member, ph.drop_mass);
-    if (opt_.sample_interval > 0.0 && !push_sample(observe(inertial(), t_, ph, x_))) return;
+    if (!sample_here(ph)) return;
     pending_drop_ = ph.drop_mass;  // applied when the next phase starts: the final state keeps the last stage
     ++phase_index_;
   }
@@ -281,18 +245,19 @@ class flight {
   void jettison_fairing() {
     record(vehicle::event_kind::fairing_jettison, -1, 0, vehicle_.payload_fairing.mass);
     set_mass(mass() - vehicle_.payload_fairing.mass);
-    fairing_gone_ = true;
-    fairing_due_ = false;
+    fairing_.jettisoned();
   }
 
-  /// Integrates to t_end, or to the heat-flux fairing crossing before it (then fairing_due_ is set).
+  /// Integrates to t_end, or to the heat-flux fairing crossing before it (then the fairing is due).
   template <class Aero>
   void integrate_to(double t_end, const vehicle::phase<Aero>& ph) {
     rhs_for<Aero> main{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations, phase_, phase_start_};
     startup_rhs_for<Aero> start{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations, phase_, phase_start_};
     if (startup_) start(x_, dxdt_, t_);
     else main(x_, dxdt_, t_);
-    const bool watch = opt_.track_path_peaks || heat_flux_fairing_pending();  // decided once per segment
+    const auto measure_here = [&](const state_type& x, double t) { return measure(x, t, ph); };
+    const auto sample_at = [&](const state_type& x, double t) { return observe(cartesian_of(x, t), t, ph, x); };
+    const bool watch = peaks_.enabled() || fairing_.watching();  // decided once per segment
     while (t_ < t_end) {
       if (res_.steps + res_.rejected_steps >= opt_.max_steps) return fail(status::step_limit);
       double dt = opt_.max_step > 0.0 ? std::min(dt_, opt_.max_step) : dt_;
@@ -302,7 +267,7 @@ class flight {
       if constexpr (has_kinks<Atmosphere>) {
         if (opt_.land_on_atmosphere_kinks) {
           double k = 0.0;
-          const double tau = time_to_kink(dt, k);
+          const double tau = kinks_.time_to_kink(env_.atmosphere.kinks(), env_.planet.radius(), dt, k);
           if (tau < dt) {
             dt = tau;
             last = false;
@@ -347,17 +312,29 @@ class flight {
       // the controller's proposal; a step shortened to a boundary or a kink keeps the old one
       if (!last && !to_kink) dt_ = dt;
       if (!x_.allFinite()) return fail(status::integration_failure);
-      if (watch && watch_path(t_prev, ph, t_end)) continue;  // re-take the step to the fairing's crossing time
-      if (opt_.sample_interval > 0.0 && !emit_samples(t_prev, ph)) return;
+      const step_ends<state_type> step{t_prev, x_prev_, dxdt_prev_, t_, x_, dxdt_};
+      if (watch) {  // the step's end measured once for both
+        const path_point p = measure(x_, t_, ph);
+        if (const auto t_cross = fairing_.step_accepted(step, p, measure_here)) {
+          if (*t_cross < t_) {  // re-take the step to end at the crossing (not counted in the peaks: its re-take is)
+            x_ = x_prev_;
+            dxdt_ = dxdt_prev_;
+            t_ = t_prev;
+            t_end = *t_cross;
+            continue;
+          }
+          t_end = t_;  // the crossing is this step's end
+        }
+        peaks_.step_accepted(step, p, measure_here);
+      }
+      if (sampler_.enabled() && !sampler_.step_accepted(step, sample_at)) return fail(status::sample_limit);
       // Ground impact: below the surface and not climbing. On the pad r is the surface radius to roundoff and
       // the first steps of a small initial step move the vehicle less than that roundoff, so the height alone
       // would report an impact at t = h0; the radial speed of a vehicle lifting off is positive from the first
       // step, that of one sinking into the pad negative.
       const double r = startup_ ? dynamics::cartesian::radius(x_) : Formulation::radius(x_);
       const double r_dot = startup_ ? dynamics::cartesian::radial_speed(x_) : Formulation::radial_speed(x_);
-      r_ddot_ = (r_dot - r_dot_) / (t_ - t_prev);  // over the step: the kink predictor's 2nd-order term
-      r_ = r;
-      r_dot_ = r_dot;
+      kinks_.step_accepted(r, r_dot, t_ - t_prev);
       if (r < env_.planet.radius() && !(r_dot > 0.0)) {
         record(vehicle::event_kind::ground_impact, -1, 0, 0.0);
         return fail(status::ground_impact);
@@ -366,7 +343,7 @@ class flight {
         if (startup_) {
           const auto c = dynamics::cartesian::to_cartesian(x_, t_, env_.planet);
           if (Formulation::regular(c, env_.planet, opt_.planet_fixed_min_horizontal_speed)) {
-            close_path_segment(ph);  // the interpolant's chart changes here
+            peaks_.segment_end(measure_here);  // the interpolant's chart changes here
             Formulation::from_cartesian(c, t_, env_.planet, x_);
             startup_ = false;
             main(x_, dxdt_, t_);
@@ -381,45 +358,7 @@ class flight {
       }
       if (opt_.accepted_steps != nullptr) opt_.accepted_steps->add({t_prev, h, last, chart, startup_, kink});
     }
-    close_path_segment(ph);
-  }
-
-  /// [s] until the altitude reaches the atmosphere's next kink in the direction of flight, predicted to 2nd order
-  /// from the radial speed at the last step end and its change over that step (h + r_dot tau + r_ddot tau^2 / 2 =
-  /// h_kink); infinity if no kink is reached within dt, or if it lies within the first kink_skip of the step: a
-  /// kink that close to a step's start costs the step nothing (its error grows as the square of that distance).
-  /// `kink` is set to the kink's altitude. simulate/sensitivity.hpp differentiates the same prediction.
-  [[nodiscard]] double time_to_kink(double dt, double& kink) const {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    const auto kinks = env_.atmosphere.kinks();
-    const double h = r_ - env_.planet.radius();
-    double d = inf;  // altitude still to go, signed as r_dot
-    if (r_dot_ > 0.0) {
-      for (const double k : kinks)
-        if (k > h) {
-          d = k - h;
-          kink = k;
-          break;
-        }
-    } else if (r_dot_ < 0.0) {
-      for (auto k = kinks.rbegin(); k != kinks.rend(); ++k)
-        if (*k < h) {
-          d = *k - h;
-          kink = *k;
-          break;
-        }
-    }
-    if (!(std::abs(d) < std::abs(r_dot_) * dt + std::abs(r_ddot_) * dt * dt)) return inf;  // out of reach (or no kink)
-    const double disc = r_dot_ * r_dot_ + 2.0 * r_ddot_ * d;
-    if (!(disc >= 0.0)) return inf;  // turns back before it
-    const double tau = 2.0 * d / (r_dot_ + std::copysign(std::sqrt(disc), r_dot_));  // the root nearer 0, stably
-    return tau > kink_skip * dt ? tau : inf;
-  }
-  static constexpr double kink_skip = 0.05;
-
-  [[nodiscard]] bool heat_flux_fairing_pending() const noexcept {
-    const auto& f = vehicle_.payload_fairing;
-    return f.on_heat_flux() && f.mass > 0.0 && !fairing_gone_;
+    peaks_.segment_end(measure_here);
   }
 
   /// The path quantities of a state of the current chart at t, under phase `ph`.
@@ -429,103 +368,22 @@ class flight {
     return measure_path(rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, phase_start_}, x, t);
   }
 
-  /// After the accepted step [t_prev, t_]: measures its end once for the heat-flux fairing and the peak finder.
-  /// If the fairing's flux fell through its limit in this step, the crossing is located on the step's interpolant;
-  /// the step is then rolled back and `t_end` moved to it, and true is returned (the step is not counted in the
-  /// peaks: its re-take is). fairing_due_ says the jettison is due when the segment stops at t_end.
+  void fail(status s) { res_.status = s; }
+
+  /// With dense output, samples the current state; false when the sample limit stopped the flight.
   template <class Aero>
-  bool watch_path(double t_prev, const vehicle::phase<Aero>& ph, double& t_end) {
-    const path_point p = measure(x_, t_, ph);
-    const auto& fairing = vehicle_.payload_fairing;
-    if (heat_flux_fairing_pending() && !fairing_due_) {
-      const double limit = fairing.heat_flux_limit;
-      if (fairing_armed_ && t_prev >= fairing.jettison_time && p.heat_flux() <= limit) {
-        const auto excess = [&](double t) {  // q V - limit on the step's interpolant
-          return measure(hermite(t_prev, x_prev_, dxdt_prev_, t_, x_, dxdt_, t), t, ph).heat_flux() - limit;
-        };
-        const double t_cross = crossing_time(excess, t_prev, excess(t_prev), t_, p.heat_flux() - limit);
-        fairing_due_ = true;
-        if (t_cross < t_) {
-          x_ = x_prev_;
-          dxdt_ = dxdt_prev_;
-          t_ = t_prev;
-          t_end = t_cross;
-          return true;
-        }
-        t_end = t_;  // the crossing is this step's end
-      } else if (p.heat_flux() > limit) {
-        fairing_armed_ = true;
-      }
-    }
-    if (opt_.track_path_peaks)
-      peaks_.add_step(t_prev, x_prev_, dxdt_prev_, t_, x_, dxdt_, p,
-                      [&](const state_type& x, double t) { return measure(x, t, ph); }, *res_.peaks);
+  [[nodiscard]] bool sample_here(const vehicle::phase<Aero>& ph) {
+    if (!sampler_.enabled() || sampler_.push(observe(inertial(), t_, ph, x_))) return true;
+    fail(status::sample_limit);
     return false;
   }
 
-  /// Ends a smooth stretch for the peak finder (phase boundary, fairing jettison, breakpoint or chart switch).
-  template <class Aero>
-  void close_path_segment(const vehicle::phase<Aero>& ph) {
-    if (opt_.track_path_peaks) peaks_.close([&](const state_type& x, double t) { return measure(x, t, ph); }, *res_.peaks);
-  }
-
-  void fail(status s) { res_.status = s; }
-
-  /// Appends a sample, or stops the flight with status sample_limit when options.max_samples are recorded.
-  [[nodiscard]] bool push_sample(const sample& s) {
-    if (res_.samples.size() >= opt_.max_samples) {
-      fail(status::sample_limit);
-      return false;
-    }
-    res_.samples.push_back(s);
-    return true;
-  }
-
-  /// Samples at start + k * interval inside the step just taken, by cubic Hermite interpolation of (x, dx/dt) at
-  /// its ends. The k-th time is computed from k (a running sum would stop advancing once interval < ulp(t)).
-  /// Returns false when the sample limit stopped the flight.
-  template <class Aero>
-  [[nodiscard]] bool emit_samples(double t_prev, const vehicle::phase<Aero>& ph) {
-    const double h = t_ - t_prev;
-    for (double next = next_sample(); next <= t_ + 1e-9 * h; next = next_sample()) {
-      const state_type xs = hermite(t_prev, x_prev_, dxdt_prev_, t_, x_, dxdt_, next);
-      const auto c = startup_ ? dynamics::cartesian::to_cartesian(xs, next, env_.planet)
-                              : Formulation::to_cartesian(xs, next, env_.planet);
-      if (!push_sample(observe(c, next, ph, xs))) return false;
-      ++intervals_sampled_;
-    }
-    return true;
-  }
-  [[nodiscard]] double next_sample() const {
-    return sample_origin_ + static_cast<double>(intervals_sampled_ + 1) * opt_.sample_interval;
-  }
-
+  /// The sample at t of the inertial state c, whose state vector xs (current chart) holds the steering's states.
   template <class Aero>
   [[nodiscard]] sample observe(const dynamics::cartesian_state& c, double t, const vehicle::phase<Aero>& ph,
                                const state_type& xs) const {
-    state_type xc = xs;  // Cartesian chart, keeping the steering law's own states
-    dynamics::cartesian::from_cartesian(c, t, env_.planet, xc);
-    const path_point p = measure_path(startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, phase_start_}, xc, t);
-    const auto k = dynamics::cartesian::kinematics_of(xc, t, env_.planet);
-    const auto el = dynamics::elements_of(c, env_.planet);
-    const double vr = k.v_relative.norm(), vi = k.v_inertial.norm();
-    return {t,
-            k.r - env_.planet.radius(),
-            vr,
-            vi,
-            vr > 0 ? std::asin(std::clamp(k.v_relative.dot(k.up) / vr, -1.0, 1.0)) : std::numbers::pi / 2,
-            std::asin(std::clamp(k.u / vi, -1.0, 1.0)),
-            p.dynamic_pressure,
-            p.mach,
-            c.mass,
-            p.axial_acceleration,
-            el.semi_major_axis,
-            el.eccentricity,
-            el.inclination,
-            el.perigee_altitude,
-            el.apogee_altitude,
-            ph.propulsion.burning(),
-            phase_index_};
+    return sample_of(startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, phase_start_}, c, t, xs,
+                     phase_index_);
   }
 
   const Vehicle& vehicle_;
@@ -535,13 +393,11 @@ class flight {
   stepper_type stepper_;
   result_type res_{};
   state_type x_, dxdt_, x_prev_, dxdt_prev_;
-  double t_ = 0.0, dt_ = 0.0, sample_origin_ = 0.0, pending_drop_ = 0.0;
-  double r_ = 0.0, r_dot_ = 0.0, r_ddot_ = 0.0;  // [m, m/s, m/s^2] radius and its rates at the last step end
-  std::size_t intervals_sampled_ = 0;
-  bool fairing_gone_ = false;
-  bool fairing_armed_ = false;  ///< heat-flux rule: the flux has been above the limit (or the flight resumed)
-  bool fairing_due_ = false;    ///< heat-flux rule: the segment stopped at the crossing, the jettison is due
-  peak_finder<state_type> peaks_{};
+  double t_ = 0.0, dt_ = 0.0, pending_drop_ = 0.0;
+  fairing_rule fairing_;
+  path_peak_observer<state_type> peaks_{};
+  sampler sampler_;
+  kink_predictor kinks_{};
   std::size_t first_phase_ = 0;
   bool startup_ = false;
   int phase_index_ = 0;

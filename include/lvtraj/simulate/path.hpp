@@ -62,6 +62,19 @@ template <class State>
   return h00 * x0 + (h10 * h) * dx0 + h01 * x1 + (h11 * h) * dx1;
 }
 
+/// An accepted step [t0, t1] of a flight, with the state and its derivative at both ends (references to the
+/// flight's own): what the flight's observers are shown after every step; `at(t)` is its interpolant.
+template <class State>
+struct step_ends {
+  double t0;
+  const State& x0;
+  const State& dx0;
+  double t1;
+  const State& x1;
+  const State& dx1;
+  [[nodiscard]] State at(double t) const { return hermite(t0, x0, dx0, t1, x1, dx1, t); }
+};
+
 /// The time in [t0, t1] where g crosses zero, given g(t0) = g0 and g(t1) = g1 of opposite signs (or one zero),
 /// by TOMS 748 (Alefeld, Potra & Shi 1995) to a bracket of a few ulps; at most 60 evaluations of g.
 template <class G>

@@ -289,7 +289,7 @@ class dual_replay {
     }
   }
 
-  /// fly()'s kink predictor (simulate/fly.hpp, time_to_kink) in dual numbers: the time until the altitude reaches
+  /// fly()'s kink predictor (simulate/kink_predictor.hpp) in dual numbers: the time until the altitude reaches
   /// `kink` from h + r_dot tau + r_ddot tau^2 / 2.
   [[nodiscard]] D kink_time(double kink) const {
     using std::sqrt;

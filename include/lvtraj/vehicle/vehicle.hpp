@@ -18,9 +18,9 @@ namespace lvtraj::vehicle {
 ///    (1135 W/m^2 is the common value), i.e. at the first time, not before `jettison_time` (an earliest time,
 ///    0 by default), at which the flux is at or below the limit after it has been above it (so after the flux
 ///    peak, never on the pad). The simulator locates the crossing inside the step that brackets it and lands a
-///    step exactly on it (simulate/fly.hpp). A flight whose flux never exceeds the limit keeps its fairing: its
-///    events show no fairing jettison. A resumed flight (initial_condition::first_phase > 0) counts the peak as
-///    passed.
+///    step exactly on it (simulate/fairing_rule.hpp). A flight whose flux never exceeds the limit keeps its
+///    fairing: its events show no fairing jettison. A resumed flight (initial_condition::first_phase > 0) counts
+///    the peak as passed.
 struct fairing {
   double mass = 0.0;             ///< [kg]
   double jettison_time = 0.0;    ///< [s] the jettison time, or the earliest one under the heat-flux rule
