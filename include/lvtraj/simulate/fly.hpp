@@ -25,12 +25,8 @@
 /// sub-phase start it may (re)initialise its extra states (initial_extra_at at the first one flown, then
 /// on_phase_start at each: control/steering.hpp, control/by_phase.hpp).
 ///
-/// Formulations with a singular start (the planet-fixed one at V = 0 and gamma = 90 deg, the 1st one in an
-/// equatorial orbit plane) are started in the Cartesian chart and switched exactly once their `regular()`
-/// predicate holds; a flight that never becomes regular (due east from the equator) stays in the Cartesian chart,
-/// which is exact. A flight that meets a singularity later (a vertical fall, an orbit plane turned equatorial)
-/// goes back to the Cartesian chart there (`singular()`). Event and final states are reported in the
-/// formulation's coordinates all the same.
+/// Formulations with a singular start are started in the Cartesian chart and switched exactly once they are
+/// regular (simulate/startup_chart.hpp); event and final states are reported in the formulation's coordinates.
 ///
 /// Allocation: without dense output, a flight allocates nothing (the stepper, states, event table and observers
 /// are fixed size); with it, the sample vector is reserved once, up front (simulate/sampler.hpp).
@@ -55,21 +51,13 @@
 #include "lvtraj/simulate/result.hpp"
 #include "lvtraj/simulate/rhs.hpp"
 #include "lvtraj/simulate/sampler.hpp"
+#include "lvtraj/simulate/startup_chart.hpp"
 #include "lvtraj/simulate/step_log.hpp"
 #include "lvtraj/vehicle/vehicle.hpp"
 
 namespace lvtraj::simulate {
 
 namespace detail {
-
-/// A formulation with singular regions: `regular(c, planet, speed)` says where it may take over from the Cartesian
-/// chart, `singular(x, speed / 2)` (on its own state, cheap: checked after every step) where it must hand back.
-template <class F>
-concept has_startup_chart = requires(const dynamics::cartesian_state& c, const earth::spherical& e,
-                                     const Eigen::Matrix<double, F::size, 1>& x) {
-  { F::regular(c, e, 1.0) } -> std::same_as<bool>;
-  { F::singular(x, 1.0) } -> std::same_as<bool>;
-};
 
 template <class Formulation, class Stepper, class Vehicle, class Atmosphere, class Steering>
 class flight {
@@ -90,7 +78,7 @@ class flight {
   flight(const Vehicle& v, const dynamics::environment<Atmosphere>& env, const Steering& s, const options& o)
       : vehicle_(v), env_(env), steering_(s), opt_(o),
         stepper_(Stepper::template make<state_type>(o.absolute_tolerance, o.relative_tolerance, o.controller)),
-        fairing_(v.payload_fairing), sampler_(o.sample_interval, o.max_samples) {}
+        fairing_(v.payload_fairing), sampler_(o.sample_interval, o.max_samples), kinks_(o.land_on_atmosphere_kinks) {}
 
   result_type run(const std::optional<initial_condition>& ic) {
     const double m0 = vehicle_.liftoff_mass();
@@ -99,10 +87,7 @@ class flight {
     if (first_phase_ == 0) c0.mass = m0;
     t_ = ic ? ic->time : 0.0;
     x_.setZero();
-    startup_ = false;
-    if constexpr (has_startup_chart<Formulation>) startup_ = !Formulation::regular(c0, env_.planet, opt_.planet_fixed_min_horizontal_speed);
-    if (startup_) dynamics::cartesian::from_cartesian(c0, t_, env_.planet, x_);
-    else Formulation::from_cartesian(c0, t_, env_.planet, x_);
+    chart_.start(c0, t_, env_.planet, opt_.planet_fixed_min_horizontal_speed, x_);
     const double r0 = c0.position.norm();
     kinks_.start(r0, c0.position.dot(c0.velocity) / r0);
     if constexpr (requires { steering_.initial_extra(); }) {  // else initial_extra_at(), when the first phase starts
@@ -147,17 +132,8 @@ class flight {
     return d;
   }
 
-  /// The inertial state of a state of the current chart at t.
-  [[nodiscard]] dynamics::cartesian_state cartesian_of(const state_type& x, double t) const {
-    return startup_ ? dynamics::cartesian::to_cartesian(x, t, env_.planet) : Formulation::to_cartesian(x, t, env_.planet);
-  }
-  [[nodiscard]] dynamics::cartesian_state inertial() const { return cartesian_of(x_, t_); }
-  [[nodiscard]] state_type formulation_state() const {
-    if (!startup_) return x_;
-    state_type y = x_;
-    Formulation::from_cartesian(dynamics::cartesian::to_cartesian(x_, t_, env_.planet), t_, env_.planet, y);
-    return y;
-  }
+  [[nodiscard]] dynamics::cartesian_state inertial() const { return chart_.to_cartesian(x_, t_, env_.planet); }
+  [[nodiscard]] state_type formulation_state() const { return chart_.in_formulation(x_, t_, env_.planet); }
   [[nodiscard]] double mass() const { return x_[Formulation::size - 1]; }  // the mass is the last state of every chart
   void set_mass(double m) { x_[Formulation::size - 1] = m; }
 
@@ -230,7 +206,7 @@ class flight {
     constexpr bool hook = requires(const control::steering_context<double>& c, double* e) { steering_.on_phase_start(c, e); };
     if constexpr (at_start || hook) {
       double* extra = x_.data() + Formulation::size;
-      const auto ctx = startup_ ? startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, t_}.context_at(x_, t_)
+      const auto ctx = chart_.cartesian() ? startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, t_}.context_at(x_, t_)
                                 : rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, t_}.context_at(x_, t_);
       if constexpr (at_start) {
         if (phase_ == first_phase_) {
@@ -253,42 +229,33 @@ class flight {
   void integrate_to(double t_end, const vehicle::phase<Aero>& ph) {
     rhs_for<Aero> main{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations, phase_, phase_start_};
     startup_rhs_for<Aero> start{&env_, &ph.propulsion, ph.aero, &steering_, &res_.rhs_evaluations, phase_, phase_start_};
-    if (startup_) start(x_, dxdt_, t_);
+    if (chart_.cartesian()) start(x_, dxdt_, t_);
     else main(x_, dxdt_, t_);
     const auto measure_here = [&](const state_type& x, double t) { return measure(x, t, ph); };
-    const auto sample_at = [&](const state_type& x, double t) { return observe(cartesian_of(x, t), t, ph, x); };
+    const auto sample_at = [&](const state_type& x, double t) {
+      return observe(chart_.to_cartesian(x, t, env_.planet), t, ph, x);
+    };
     const bool watch = peaks_.enabled() || fairing_.watching();  // decided once per segment
     while (t_ < t_end) {
       if (res_.steps + res_.rejected_steps >= opt_.max_steps) return fail(status::step_limit);
       double dt = opt_.max_step > 0.0 ? std::min(dt_, opt_.max_step) : dt_;
       bool last = t_ + dt >= t_end;
       if (last) dt = t_end - t_;
-      double kink = std::numeric_limits<double>::quiet_NaN();  // the kink altitude the step is shortened to land on
-      if constexpr (has_kinks<Atmosphere>) {
-        if (opt_.land_on_atmosphere_kinks) {
-          double k = 0.0;
-          const double tau = kinks_.time_to_kink(env_.atmosphere.kinks(), env_.planet.radius(), dt, k);
-          if (tau < dt) {
-            dt = tau;
-            last = false;
-            kink = k;
-          }
-        }
-      }
+      const double kink = kinks_.shorten(env_.atmosphere, env_.planet.radius(), dt, last);  // NaN: not shortened
       const bool to_kink = kink == kink;
       x_prev_ = x_;
       dxdt_prev_ = dxdt_;
       const double t_prev = t_;
       const double h = dt;  // try_step shrinks dt on a rejection
-      const bool chart = startup_;
+      const bool chart = chart_.cartesian();  // the step's chart (it may switch at the step's end)
       // Out of place, from the copy into x_ (and dx/dt for an FSAL stepper): an accepted step is not copied back.
       odeint::controlled_step_result outcome;
       if constexpr (fsal)
-        outcome = startup_ ? stepper_.try_step(start, x_prev_, dxdt_prev_, t_, x_, dxdt_, dt)
-                           : stepper_.try_step(main, x_prev_, dxdt_prev_, t_, x_, dxdt_, dt);
+        outcome = chart ? stepper_.try_step(start, x_prev_, dxdt_prev_, t_, x_, dxdt_, dt)
+                        : stepper_.try_step(main, x_prev_, dxdt_prev_, t_, x_, dxdt_, dt);
       else
-        outcome = startup_ ? stepper_.try_step(start, x_prev_, dxdt_prev_, t_, x_, dt)
-                           : stepper_.try_step(main, x_prev_, dxdt_prev_, t_, x_, dt);
+        outcome = chart ? stepper_.try_step(start, x_prev_, dxdt_prev_, t_, x_, dt)
+                        : stepper_.try_step(main, x_prev_, dxdt_prev_, t_, x_, dt);
       if (outcome != odeint::success) {
         x_ = x_prev_;  // the rejected attempt wrote its end here
         dxdt_ = dxdt_prev_;
@@ -300,13 +267,13 @@ class flight {
         // The step collapsed. A sub-phase remainder itself below the clock's resolution cannot be subdivided: it
         // is one unchecked step, whose end mass fly_phase sets exactly.
         if (!(last && h <= min_step)) return fail(status::integration_failure);
-        if (startup_) stepper_.stepper().do_step(start, x_, dxdt_, t_, h);
+        if (chart_.cartesian()) stepper_.stepper().do_step(start, x_, dxdt_, t_, h);
         else stepper_.stepper().do_step(main, x_, dxdt_, t_, h);
       }
       ++res_.steps;
       if (last) t_ = t_end;  // land exactly on the boundary: event times are exact sums of durations
       if constexpr (!fsal) {  // an FSAL stepper (dopri5) hands back dx/dt at the new point; others need a call
-        if (startup_) start(x_, dxdt_, t_);
+        if (chart_.cartesian()) start(x_, dxdt_, t_);
         else main(x_, dxdt_, t_);
       }
       // the controller's proposal; a step shortened to a boundary or a kink keeps the old one
@@ -332,31 +299,19 @@ class flight {
       // the first steps of a small initial step move the vehicle less than that roundoff, so the height alone
       // would report an impact at t = h0; the radial speed of a vehicle lifting off is positive from the first
       // step, that of one sinking into the pad negative.
-      const double r = startup_ ? dynamics::cartesian::radius(x_) : Formulation::radius(x_);
-      const double r_dot = startup_ ? dynamics::cartesian::radial_speed(x_) : Formulation::radial_speed(x_);
+      const double r = chart_.radius(x_), r_dot = chart_.radial_speed(x_);
       kinks_.step_accepted(r, r_dot, t_ - t_prev);
       if (r < env_.planet.radius() && !(r_dot > 0.0)) {
         record(vehicle::event_kind::ground_impact, -1, 0, 0.0);
         return fail(status::ground_impact);
       }
-      if constexpr (has_startup_chart<Formulation>) {
-        if (startup_) {
-          const auto c = dynamics::cartesian::to_cartesian(x_, t_, env_.planet);
-          if (Formulation::regular(c, env_.planet, opt_.planet_fixed_min_horizontal_speed)) {
-            peaks_.segment_end(measure_here);  // the interpolant's chart changes here
-            Formulation::from_cartesian(c, t_, env_.planet, x_);
-            startup_ = false;
-            main(x_, dxdt_, t_);
-          }
-        } else if (Formulation::singular(x_, 0.5 * opt_.planet_fixed_min_horizontal_speed)) {
-          // A singularity met in flight (vertical flight, an equatorial plane): back to the Cartesian chart, as
-          // exactly; the factor 2 between the two thresholds keeps the charts from alternating step by step.
-          dynamics::cartesian::from_cartesian(Formulation::to_cartesian(x_, t_, env_.planet), t_, env_.planet, x_);
-          startup_ = true;
-          start(x_, dxdt_, t_);
-        }
+      // at the switch to the formulation's chart the interpolant's chart changes: the peaks' segment ends there
+      if (chart_.step_accepted(x_, t_, env_.planet, opt_.planet_fixed_min_horizontal_speed,
+                               [&] { peaks_.segment_end(measure_here); })) {
+        if (chart_.cartesian()) start(x_, dxdt_, t_);
+        else main(x_, dxdt_, t_);
       }
-      if (opt_.accepted_steps != nullptr) opt_.accepted_steps->add({t_prev, h, last, chart, startup_, kink});
+      if (opt_.accepted_steps != nullptr) opt_.accepted_steps->add({t_prev, h, last, chart, chart_.cartesian(), kink});
     }
     peaks_.segment_end(measure_here);
   }
@@ -364,7 +319,7 @@ class flight {
   /// The path quantities of a state of the current chart at t, under phase `ph`.
   template <class Aero>
   [[nodiscard]] path_point measure(const state_type& x, double t, const vehicle::phase<Aero>& ph) const {
-    if (startup_) return measure_path(startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, phase_start_}, x, t);
+    if (chart_.cartesian()) return measure_path(startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, phase_start_}, x, t);
     return measure_path(rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, phase_start_}, x, t);
   }
 
@@ -397,9 +352,9 @@ class flight {
   fairing_rule fairing_;
   path_peak_observer<state_type> peaks_{};
   sampler sampler_;
-  kink_predictor kinks_{};
+  kink_predictor kinks_;
   std::size_t first_phase_ = 0;
-  bool startup_ = false;
+  startup_chart<Formulation> chart_{};
   int phase_index_ = 0;
   std::size_t phase_ = 0;     // running sub-phase index of the phase being flown (the steering context's)
   double phase_start_ = 0.0;  // [s] when it started

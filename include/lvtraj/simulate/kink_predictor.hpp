@@ -2,9 +2,10 @@
 /// \file Where a flight's next step would cross a kink of the atmosphere (options.land_on_atmosphere_kinks).
 ///
 /// The flight (simulate/fly.hpp) shows every accepted step end's radius and radial speed to the predictor and,
-/// before each step, shortens the step to the predicted crossing of a kink altitude (`kinks()`: US76's layer
-/// bases). simulate/sensitivity.hpp differentiates the same prediction.
+/// before each step, lets it shorten the step to the predicted crossing of a kink altitude (`kinks()`: US76's
+/// layer bases). simulate/sensitivity.hpp differentiates the same prediction.
 #include <cmath>
+#include <concepts>
 #include <limits>
 #include <span>
 
@@ -18,6 +19,9 @@ concept has_kinks = requires(const A& a) {
 
 class kink_predictor {
  public:
+  /// `enabled`: options.land_on_atmosphere_kinks (without kinks in the atmosphere, no step is shortened).
+  explicit kink_predictor(bool enabled) noexcept : enabled_(enabled) {}
+
   /// At the flight's start: radius [m] and radial speed [m/s] there.
   void start(double r, double r_dot) noexcept {
     r_ = r;
@@ -32,6 +36,25 @@ class kink_predictor {
     r_dot_ = r_dot;
   }
 
+  /// Before a step of dt [s] from the last step end: shortens it to land on the next kink of `atmosphere` if it
+  /// would cross one (then `last`, that it ends a segment, is cleared) and returns the kink's altitude, else NaN.
+  template <class Atmosphere>
+  double shorten(const Atmosphere& atmosphere, double planet_radius, double& dt, bool& last) const {
+    if constexpr (has_kinks<Atmosphere>) {
+      if (enabled_) {
+        double kink = 0.0;
+        const double tau = time_to_kink(atmosphere.kinks(), planet_radius, dt, kink);
+        if (tau < dt) {
+          dt = tau;
+          last = false;
+          return kink;
+        }
+      }
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+ private:
   /// [s] until the altitude reaches the next of the ascending `kinks` in the direction of flight, predicted to 2nd
   /// order from the radial speed at the last step end and its change over that step (h + r_dot tau + r_ddot tau^2
   /// / 2 = h_kink, over a sphere of `planet_radius`); infinity if no kink is reached within dt, or if it lies
@@ -64,7 +87,7 @@ class kink_predictor {
   }
   static constexpr double kink_skip = 0.05;
 
- private:
+  bool enabled_;
   double r_ = 0.0, r_dot_ = 0.0, r_ddot_ = 0.0;  // [m, m/s, m/s^2] radius and its rates at the last step end
 };
 
