@@ -3,6 +3,7 @@
 /// paper's two formulations are checked; regular everywhere except at r = 0.
 #include <cmath>
 
+#include "lvtraj/dynamics/concepts.hpp"
 #include "lvtraj/dynamics/kinematics.hpp"
 #include "lvtraj/earth/spherical.hpp"
 
@@ -11,6 +12,7 @@ namespace lvtraj::dynamics {
 struct cartesian {
   static constexpr int size = 7;
   static constexpr const char* name = "inertial Cartesian";
+  static constexpr bool startup_chart = false;  ///< regular wherever a flight goes (everywhere but r = 0)
   enum index : int { x = 0, y, z, vx, vy, vz, mass };
 
   template <class Scalar, class V>
@@ -83,5 +85,7 @@ struct cartesian {
     s[mass] = c.mass;
   }
 };
+
+static_assert(formulation<cartesian>);
 
 }  // namespace lvtraj::dynamics

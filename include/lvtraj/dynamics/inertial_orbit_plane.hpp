@@ -10,6 +10,7 @@
 /// v_I - omega_E z x r = (u, v - omega_E r cos i, omega_E r sin i cos omega).
 #include <cmath>
 
+#include "lvtraj/dynamics/concepts.hpp"
 #include "lvtraj/dynamics/kinematics.hpp"
 #include "lvtraj/earth/spherical.hpp"
 
@@ -18,6 +19,7 @@ namespace lvtraj::dynamics {
 struct inertial_orbit_plane {
   static constexpr int size = 7;
   static constexpr const char* name = "1st formulation (inertial, orbit plane)";
+  static constexpr bool startup_chart = true;  ///< singular at v = 0 and in an equatorial plane: regular(), singular()
   enum index : int { r = 0, u, v, raan, inclination, arg_latitude, mass };
 
   /// Smallest sin i integrated in these coordinates. Eqs. 6 and 8 divide by sin i: an out-of-plane force turns
@@ -133,5 +135,7 @@ struct inertial_orbit_plane {
     s[mass] = c.mass;
   }
 };
+
+static_assert(formulation<inertial_orbit_plane>);
 
 }  // namespace lvtraj::dynamics

@@ -16,6 +16,7 @@
 #include <numbers>
 
 #include "lvtraj/core/scalar.hpp"
+#include "lvtraj/dynamics/concepts.hpp"
 #include "lvtraj/dynamics/kinematics.hpp"
 #include "lvtraj/earth/spherical.hpp"
 
@@ -24,6 +25,7 @@ namespace lvtraj::dynamics {
 struct planet_fixed {
   static constexpr int size = 7;
   static constexpr const char* name = "2nd formulation (planet-fixed, rotating)";
+  static constexpr bool startup_chart = true;  ///< singular at V = 0 and in vertical flight: regular(), singular()
   enum index : int { r = 0, longitude, latitude, speed, flight_path, heading, mass };
 
   template <class Scalar, class V>
@@ -153,5 +155,7 @@ struct planet_fixed {
     return !(s[speed] * std::abs(std::cos(s[flight_path])) >= min_horizontal_speed);
   }
 };
+
+static_assert(formulation<planet_fixed>);
 
 }  // namespace lvtraj::dynamics

@@ -23,12 +23,12 @@
 /// sub-phase start it may (re)initialise its extra states (initial_extra_at at the first one flown, then
 /// on_phase_start at each: control/steering.hpp, control/by_phase.hpp).
 ///
-/// Formulations with a singular start (the planet-fixed one at V = 0 and gamma = 90 deg, the 1st one in an
-/// equatorial orbit plane) are started in the Cartesian chart and switched exactly once their `regular()`
-/// predicate holds; a flight that never becomes regular (due east from the equator) stays in the Cartesian chart,
-/// which is exact. A flight that meets a singularity later (a vertical fall, an orbit plane turned equatorial)
-/// goes back to the Cartesian chart there (`singular()`). Event and final states are reported in the
-/// formulation's coordinates all the same.
+/// Formulations with a singular start (`F::startup_chart`, dynamics/concepts.hpp: the planet-fixed one at V = 0
+/// and gamma = 90 deg, the 1st one in an equatorial orbit plane) are started in the Cartesian chart and switched
+/// exactly once their `regular()` predicate holds; a flight that never becomes regular (due east from the equator)
+/// stays in the Cartesian chart, which is exact. A flight that meets a singularity later (a vertical fall, an
+/// orbit plane turned equatorial) goes back to the Cartesian chart there (`singular()`). Event and final states
+/// are reported in the formulation's coordinates all the same.
 ///
 /// Allocation: without dense output, a flight allocates nothing (the stepper, states and event table are fixed
 /// size). With `options.sample_interval > 0` the sample vector is reserved once, up front (at most
@@ -50,6 +50,7 @@
 
 #include "lvtraj/control/steering.hpp"
 #include "lvtraj/dynamics/cartesian.hpp"
+#include "lvtraj/dynamics/concepts.hpp"
 #include "lvtraj/dynamics/environment.hpp"
 #include "lvtraj/dynamics/orbital_elements.hpp"
 #include "lvtraj/simulate/options.hpp"
@@ -85,15 +86,6 @@ using initial_condition = basic_initial_condition<double>;
 
 namespace detail {
 
-/// A formulation with singular regions: `regular(c, planet, speed)` says where it may take over from the Cartesian
-/// chart, `singular(x, speed / 2)` (on its own state, cheap: checked after every step) where it must hand back.
-template <class F>
-concept has_startup_chart = requires(const dynamics::cartesian_state& c, const earth::spherical& e,
-                                     const Eigen::Matrix<double, F::size, 1>& x) {
-  { F::regular(c, e, 1.0) } -> std::same_as<bool>;
-  { F::singular(x, 1.0) } -> std::same_as<bool>;
-};
-
 /// An atmosphere that lists the altitudes of its kinks (atmosphere/concepts.hpp).
 template <class A>
 concept has_kinks = requires(const A& a) {
@@ -128,7 +120,7 @@ class flight {
     t_ = ic ? ic->time : 0.0;
     x_.setZero();
     startup_ = false;
-    if constexpr (has_startup_chart<Formulation>) startup_ = !Formulation::regular(c0, env_.planet, opt_.planet_fixed_min_horizontal_speed);
+    if constexpr (Formulation::startup_chart) startup_ = !Formulation::regular(c0, env_.planet, opt_.planet_fixed_min_horizontal_speed);
     if (startup_) dynamics::cartesian::from_cartesian(c0, t_, env_.planet, x_);
     else Formulation::from_cartesian(c0, t_, env_.planet, x_);
     r_ = c0.position.norm();
@@ -362,7 +354,7 @@ class flight {
         record(vehicle::event_kind::ground_impact, -1, 0, 0.0);
         return fail(status::ground_impact);
       }
-      if constexpr (has_startup_chart<Formulation>) {
+      if constexpr (Formulation::startup_chart) {
         if (startup_) {
           const auto c = dynamics::cartesian::to_cartesian(x_, t_, env_.planet);
           if (Formulation::regular(c, env_.planet, opt_.planet_fixed_min_horizontal_speed)) {
@@ -554,7 +546,7 @@ class flight {
 /// Flies `vehicle` in `env` under `steering`, in the coordinates of `Formulation` (dynamics::inertial_orbit_plane,
 /// dynamics::planet_fixed or dynamics::cartesian), with the odeint stepper policy `Stepper`.
 /// Throws lvtraj::invalid_input for a meaningless vehicle, site or option, before flying.
-template <class Formulation, class Stepper = dormand_prince5, class Vehicle, class Atmosphere, class Steering>
+template <dynamics::formulation Formulation, class Stepper = dormand_prince5, class Vehicle, class Atmosphere, class Steering>
 [[nodiscard]] auto fly(const Vehicle& vehicle, const dynamics::environment<Atmosphere>& env, const Steering& steering,
                        const options& opt = {}, const std::optional<initial_condition>& ic = std::nullopt) {
   static_assert(control::steering_law<Steering>, "the steering argument does not model lvtraj::control::steering_law");

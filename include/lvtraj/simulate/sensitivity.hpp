@@ -19,8 +19,7 @@
 ///
 /// Not replayed (the replay reports `supported = false` and the caller falls back to finite differences): a
 /// heat-flux fairing rule (its jettison time is a root of the flight), a law whose states start at
-/// initial_extra_at() or are reset on_phase_start() (control::by_phase), a chart switch in a formulation whose
-/// coordinate change is not templated.
+/// initial_extra_at() or are reset on_phase_start() (control::by_phase).
 /// Allocation: none (fixed-size duals, states and per-phase tables; the step log is reserved by its owner).
 #include <algorithm>
 #include <array>
@@ -35,6 +34,7 @@
 
 #include "lvtraj/core/config.hpp"
 #include "lvtraj/dynamics/cartesian.hpp"
+#include "lvtraj/dynamics/concepts.hpp"
 #include "lvtraj/simulate/fly.hpp"
 #include "lvtraj/simulate/rhs.hpp"
 #include "lvtraj/simulate/step_log.hpp"
@@ -140,7 +140,7 @@ void dormand_prince5_step(const Rhs& f, const State& x, const State& dxdt, const
   f(out, dxdt_out, D(t + h));
 }
 
-template <class Formulation, class Vehicle, class Atmosphere, class Law, class D>
+template <dynamics::formulation Formulation, class Vehicle, class Atmosphere, class Law, class D>
 class dual_replay {
  public:
   static constexpr int n = state_size<Formulation, Law>;
@@ -178,15 +178,9 @@ class dual_replay {
     const std::size_t first_phase = start_ ? start_->first_phase : 0;
     if (first_phase == 0) c0.mass = terms_.liftoff_mass;
     startup_ = !steps_.empty() && steps_.front().startup_chart;
-    constexpr bool templated = requires(const dynamics::basic_cartesian_state<D>& c, const D& t, const earth::spherical& e,
-                                        state_type& x) { Formulation::from_cartesian(c, t, e, x); };
-    if constexpr (templated) {
-      if (startup_) dynamics::cartesian::from_cartesian(c0, t_, env_.planet, x_);
-      else Formulation::from_cartesian(c0, t_, env_.planet, x_);
-    } else {
-      end_.supported = false;
-      return end_;
-    }
+    // the formulation's coordinate changes are templates on the scalar (dynamics::formulation)
+    if (startup_) dynamics::cartesian::from_cartesian(c0, t_, env_.planet, x_);
+    else Formulation::from_cartesian(c0, t_, env_.planet, x_);
     if constexpr (Law::extra_states > 0) {  // the law's own states, as fly() starts them
       const auto e = law_.initial_extra();
       for (int j = 0; j < Law::extra_states; ++j) x_[Formulation::size + j] = D(e[static_cast<std::size_t>(j)]);
@@ -283,7 +277,6 @@ class dual_replay {
       track_radius(t_before);
       if (s.startup_after != startup_) {
         switch_chart();
-        if (!end_.ok()) return;
         evaluate(ph, x_, dxdt_, t_);
       }
     }
@@ -309,18 +302,9 @@ class dual_replay {
 
   /// The chart switch the nominal flight made after this step, as an exact change of coordinates in dual numbers.
   void switch_chart() {
-    constexpr bool templated = requires(const dynamics::basic_cartesian_state<D>& c, const D& t,
-                                        const earth::spherical& e, state_type& x) {
-      Formulation::from_cartesian(c, t, e, x);
-      dynamics::cartesian::from_cartesian(c, t, e, x);
-    };
-    if constexpr (templated) {
-      if (startup_) Formulation::from_cartesian(dynamics::cartesian::to_cartesian(x_, t_, env_.planet), t_, env_.planet, x_);
-      else dynamics::cartesian::from_cartesian(Formulation::to_cartesian(x_, t_, env_.planet), t_, env_.planet, x_);
-      startup_ = !startup_;
-    } else {
-      end_.supported = false;
-    }
+    if (startup_) Formulation::from_cartesian(dynamics::cartesian::to_cartesian(x_, t_, env_.planet), t_, env_.planet, x_);
+    else dynamics::cartesian::from_cartesian(Formulation::to_cartesian(x_, t_, env_.planet), t_, env_.planet, x_);
+    startup_ = !startup_;
   }
 
   const Vehicle& vehicle_;
@@ -346,7 +330,7 @@ class dual_replay {
 /// steering law whose dual-number twin is `law`, from the pad or from `start`, up to `phase_limit`) with dual
 /// numbers D; `terms` are the vehicle's lift-off mass and sub-phase durations and drops with their derivatives
 /// (constant_terms(), then seeded).
-template <class Formulation, class Vehicle, class Atmosphere, class Law, class D>
+template <dynamics::formulation Formulation, class Vehicle, class Atmosphere, class Law, class D>
 [[nodiscard]] auto replay(const Vehicle& v, const dynamics::environment<Atmosphere>& env, const Law& law,
                           const dual_vehicle_terms<D, max_phases_of<Vehicle>>& terms, const step_log& log,
                           const std::optional<basic_initial_condition<D>>& start = std::nullopt,
