@@ -66,6 +66,7 @@ simulate::initial_condition start_state() {
 /// Target: the altitude gain reached with zero vertical speed (downrange and horizontal speed free).
 struct level_at_altitude {
   static constexpr int num_residuals = 2;
+  static constexpr bool differentiable = false;  ///< residuals in double only
   double altitude = 0.0;  ///< [m]
   void validate(const earth::spherical&) const { check::positive("target.altitude", altitude); }
   /// [radius error (m), radial speed (m/s)]

@@ -1,28 +1,22 @@
 #pragma once
 /// \file Control parameterisations: the decision vector x, cut into parts (models mission::control_part, see
-/// mission/concepts.hpp). Vehicle parts change the vehicle flown (payload, a coast, the final burn's cut-off);
-/// exactly one steering part turns its slice into the steering law. `controls<Parts...>` lays the parts out in
-/// the order given (x = [part 0's variables, part 1's, ...]).
-#include <algorithm>
+/// mission/concepts/control_part.hpp). Each part declares its kind: vehicle parts change the vehicle flown
+/// (payload, a coast, the final burn's cut-off), a launch-delay part moves the epoch, and exactly one steering part
+/// turns its slice into the steering law. `controls<Parts...>` lays the parts out in the order given
+/// (x = [part 0's variables, part 1's, ...]).
 #include <array>
-#include <cmath>
 #include <cstddef>
-#include <limits>
-#include <numbers>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
 #include <utility>
 
-#include "lvtraj/control/by_phase.hpp"
-#include "lvtraj/control/costate_free.hpp"
-#include "lvtraj/control/polynomial_pitch.hpp"
-#include "lvtraj/mission/concepts.hpp"
+#include "lvtraj/mission/concepts/control_part.hpp"
+#include "lvtraj/mission/steering_parts.hpp"  // the steering parts: polynomial_pitch_program, ..., phased_program
 #include "lvtraj/optimize/concepts.hpp"
-#include "lvtraj/simulate/fly.hpp"
+#include "lvtraj/simulate/initial_condition.hpp"
 #include "lvtraj/vehicle/sequence.hpp"  // its coast_duration and final-burn overloads, found by qualified lookup below
 #include "lvtraj/vehicle/vehicle.hpp"
 
@@ -30,6 +24,7 @@ namespace lvtraj::mission {
 
 /// The payload mass [kg].
 struct payload_variable {
+  static constexpr control_kind kind = control_kind::vehicle;
   static constexpr int size = 1;
   double min = 0.0, max = 1e5;  ///< [kg]
   template <class V> [[nodiscard]] std::array<double, 1> lower(const V&) const { return {min}; }
@@ -43,6 +38,7 @@ struct payload_variable {
 /// The duration [s] of element I's coast (a coast element, or a restartable stage's coast).
 template <std::size_t I>
 struct coast_variable {
+  static constexpr control_kind kind = control_kind::vehicle;
   static constexpr int size = 1;
   double min = 0.0, max = 2000.0;  ///< [s]
   template <class V> [[nodiscard]] std::array<double, 1> lower(const V&) const { return {min}; }
@@ -57,6 +53,7 @@ struct coast_variable {
 /// `min_fraction` of the burn to depletion and depletion. The unburnt propellant is the margin.
 template <std::size_t I>
 struct final_burn_variable {
+  static constexpr control_kind kind = control_kind::vehicle;
   static constexpr int size = 1;
   double min_fraction = 0.7;
   template <class V> [[nodiscard]] std::array<double, 1> lower(const V& v) const {
@@ -77,6 +74,7 @@ struct final_burn_variable {
 /// The launch delay [s] after the nominal launch epoch (environment::greenwich_sidereal_angle): on a spherical,
 /// uniformly rotating Earth it changes no flight, only turns the Earth (and so the orbit's RAAN) by omega_E * delay.
 struct launch_delay_variable {
+  static constexpr control_kind kind = control_kind::launch_delay;
   static constexpr int size = 1;
   double min = -43200.0, max = 43200.0;  ///< [s] half a day either way reaches every RAAN
   template <class V> [[nodiscard]] std::array<double, 1> lower(const V&) const { return {min}; }
@@ -86,191 +84,21 @@ struct launch_delay_variable {
   [[nodiscard]] static double delay(const double* x) noexcept { return x[0]; }
 };
 
-/// Where the pitch program's first knot t_b1 sits.
-enum class pitch_knot {
-  first_burnout,   ///< the end of the first sub-phase (VLS-1's 1st stage; Ariane 5's booster separation)
-  first_stage_end  ///< the end of the first stage with its boosters: a type list's first element (Ariane 5's
-                   ///< parallel core and boosters: the core's burnout, the boosters long gone), a sequence's stage
-                   ///< 0 and its booster groups (vehicle::sequence::first_stage_phase_count)
-};
-
-/// The paper's pitch program (Eq. 24, control::polynomial_pitch) with free beta1, beta2, beta3 [rad]; the vertical
-/// rise is fixed, t_b1 is at the chosen knot and t_bf at the end of the program's last sub-phase (`phases`: by
-/// default every sub-phase of the configured vehicle; under phased_program, those before the next law's segment).
-struct polynomial_pitch_program {
-  using steering_type = control::polynomial_pitch;
-  static constexpr int size = 3;
-  static constexpr std::size_t every_phase = std::numeric_limits<std::size_t>::max();
-  double vertical_rise = 0.0;  ///< [s] t_v
-  pitch_knot knot = pitch_knot::first_burnout;
-  std::array<double, 3> min{0.0, 0.0, -std::numbers::pi / 2};  ///< beta1 (initial rate), beta2 (pitch at t_b1), beta3
-  std::array<double, 3> max{std::numbers::pi, std::numbers::pi / 2, std::numbers::pi / 2};
-  std::size_t phases = every_phase;  ///< the sub-phases the program flies: t_bf is the end of the last of them
-
-  template <class V> [[nodiscard]] std::array<double, 3> lower(const V&) const { return min; }
-  template <class V> [[nodiscard]] std::array<double, 3> upper(const V&) const { return max; }
-  template <class V> [[nodiscard]] std::array<double, 3> scale(const V&) const { return {0.1, 0.1, 0.1}; }  // rad
-  [[nodiscard]] static std::string_view name(int k) noexcept {
-    constexpr std::array<std::string_view, 3> n{"beta1_rad", "beta2_rad", "beta3_rad"};
-    return n[static_cast<std::size_t>(k)];
-  }
-  template <class V>
-  [[nodiscard]] steering_type law(const double* x, const V& v, const std::optional<simulate::initial_condition>& start) const {
-    return law_of(x, v, [](const auto& ph, std::size_t) { return ph.duration; }, start);
-  }
-  /// The law for parameters x of scalar P on the vehicle v whose k-th sub-phase `ph` lasts `duration(ph, k)` (a P):
-  /// t_b1 and t_bf are sums of sub-phase durations (with dual numbers, they carry a coast's derivative). The start
-  /// (every steering part's law_of takes it, mission/sensitivity.hpp) does not enter.
-  template <class P, class V, class Duration, class Start>
-  [[nodiscard]] control::basic_polynomial_pitch<P> law_of(const P* x, const V& v, Duration&& duration, const Start&) const {
-    // how many leading sub-phases end at t_b1
-    std::size_t knot_phases = 1;
-    if (knot == pitch_knot::first_stage_end) {
-      const auto& first = v.template element<0>();
-      if constexpr (requires { first.first_stage_phase_count(); }) knot_phases = first.first_stage_phase_count();
-      else {
-        knot_phases = 0;
-        first.for_each_phase([&](const auto&) { ++knot_phases; });
-      }
-    }
-    P t_b1 = 0.0, t = 0.0;
-    std::size_t k = 0;
-    boost::hana::for_each(v.elements, [&](const auto& el) {
-      el.for_each_phase([&](const auto& ph) {
-        if (k < phases) t += duration(ph, k);
-        if (++k == knot_phases) t_b1 = t;
-      });
-    });
-    return {P(vertical_rise), t_b1, t, x[0], x[1], x[2]};
-  }
-};
-
-/// The costate-free vacuum law (control::costate_free) from the flight's start state, with free beta_0 [rad] and
-/// the scaled zhat_0 (notes: z_0 = r_0 v_0 zhat_0 / cos^2 beta_0). Needs a resumed start (mission/start.hpp).
-struct costate_free_program {
-  using steering_type = control::costate_free;
-  static constexpr int size = 2;
-  std::array<double, 2> min{-10.0 * units::deg, -3.0};  ///< zhat_0 = -1 holds beta horizontal, -2 fixes it inertially
-  std::array<double, 2> max{40.0 * units::deg, 0.0};
-
-  template <class V> [[nodiscard]] std::array<double, 2> lower(const V&) const { return min; }
-  template <class V> [[nodiscard]] std::array<double, 2> upper(const V&) const { return max; }
-  template <class V> [[nodiscard]] std::array<double, 2> scale(const V&) const { return {0.1, 0.1}; }
-  [[nodiscard]] static std::string_view name(int k) noexcept { return k == 0 ? "beta0_rad" : "zhat0"; }
-  /// The law at the start state c (r_0 and the horizontal inertial speed v_0 there), of scalar S (double, or a dual
-  /// number: then beta_0, zhat_0 and the state carry their derivatives into z_0).
-  template <class S>
-  [[nodiscard]] static control::basic_costate_free<S> law_at(const dynamics::basic_cartesian_state<S>& c, const S& beta0,
-                                                             const S& zhat0) {
-    using std::sqrt;
-    const S r0 = c.position.norm();
-    const S u0 = c.velocity.dot(c.position) / r0;
-    const S v0_squared = c.velocity.squaredNorm() - u0 * u0;
-    return control::basic_costate_free<S>::from_scaled(beta0, zhat0, r0, value(v0_squared) > 0.0 ? S(sqrt(v0_squared)) : S(0.0));
-  }
-  [[nodiscard]] static steering_type law_at(const simulate::initial_condition& ic, double beta0, double zhat0) {
-    return law_at(ic.state, beta0, zhat0);
-  }
-  template <class V>
-  [[nodiscard]] steering_type law(const double* x, const V& v, const std::optional<simulate::initial_condition>& start) const {
-    return law_of(x, v, nullptr, start);
-  }
-  /// The law for parameters x of scalar P from the start `start` of the same scalar (mission/sensitivity.hpp).
-  template <class P, class V, class Duration>
-  [[nodiscard]] control::basic_costate_free<P> law_of(const P* x, const V&, Duration&&,
-                                                      const std::optional<simulate::basic_initial_condition<P>>& start) const {
-    if (!start) throw invalid_input("costate_free_program.start", 0.0, "a resumed flight (the law starts in vacuum)");
-    return law_at(start->state, x[0], x[1]);
-  }
-};
-
-/// Any control::parameterised law as a steering part: x is the law's own parameter layout (control/steering.hpp:
-/// angle_table's node angles, linear_tangent's four, primer_vector's five), built by `make(x_span)`, which carries
-/// the law's fixed settings (node times, a vertical rise). Bounds and typical sizes are given per parameter.
-/// \tparam Make a callable (std::span<const double>) -> Law, e.g. a lambda capturing the node times
-template <control::parameterised Law, class Make>
-struct law_program {
-  using steering_type = Law;
-  static constexpr int size = static_cast<int>(Law::parameter_count);
-  Make make;
-  std::array<double, Law::parameter_count> min{}, max{}, typical{};
-
-  template <class V> [[nodiscard]] std::array<double, Law::parameter_count> lower(const V&) const { return min; }
-  template <class V> [[nodiscard]] std::array<double, Law::parameter_count> upper(const V&) const { return max; }
-  template <class V> [[nodiscard]] std::array<double, Law::parameter_count> scale(const V&) const { return typical; }
-  [[nodiscard]] static std::string name(int k) { return Law::parameter_name(static_cast<std::size_t>(k)); }
-  template <class V>
-  [[nodiscard]] steering_type law(const double* x, const V&, const std::optional<simulate::initial_condition>&) const {
-    return make(std::span<const double>(x, Law::parameter_count));
-  }
-  /// The law for parameters of scalar P (a dual number: mission/sensitivity.hpp), when `make` takes a span of P.
-  template <class P, class V, class Duration, class Start>
-  [[nodiscard]] auto law_of(const P* x, const V&, Duration&&, const Start&) const
-      -> decltype(make(std::span<const P>(x, Law::parameter_count))) {
-    return make(std::span<const P>(x, Law::parameter_count));
-  }
-};
-template <class Law, class Make>
-[[nodiscard]] law_program<Law, Make> make_law_program(Make make, const std::array<double, Law::parameter_count>& min,
-                                                      const std::array<double, Law::parameter_count>& max,
-                                                      const std::array<double, Law::parameter_count>& typical) {
-  return {std::move(make), min, max, typical};
-}
-
-/// Two steering parts chained over the flight's sub-phases (control::by_phase): First flies from lift-off, Second
-/// from sub-phase `second_from` on (its law's time starts there). x = [First's variables, Second's]. A First that
-/// spans sub-phases (polynomial_pitch_program: its `phases`) is told that its segment ends where Second's starts,
-/// so the polynomial pitch's t_bf is Second's start (for VLS-1 with the linear tangent in its last stage: the end
-/// of the coast before it, which a free coast moves, as it moves the paper's t_bf).
-template <class First, class Second>
-  requires(steering_part<First> && steering_part<Second>)
-struct phased_program {
-  using steering_type = control::by_phase<typename First::steering_type, typename Second::steering_type>;
-  static constexpr int size = First::size + Second::size;
-  First first;
-  Second second;
-  std::size_t second_from = 1;  ///< the first sub-phase of Second's segment (> 0)
-
-  /// \throws lvtraj::invalid_input when second_from is 0 (First would fly no sub-phase)
-  phased_program(First a, Second b, std::size_t from) : first(std::move(a)), second(std::move(b)), second_from(from) {
-    if (from == 0) throw invalid_input("phased_program.second_from", 0.0, "> 0 (the first law flies from lift-off)");
-    if constexpr (requires { first.phases; }) first.phases = from;
-  }
-
-  template <class V> [[nodiscard]] std::array<double, size> lower(const V& v) const { return joined(first.lower(v), second.lower(v)); }
-  template <class V> [[nodiscard]] std::array<double, size> upper(const V& v) const { return joined(first.upper(v), second.upper(v)); }
-  template <class V> [[nodiscard]] std::array<double, size> scale(const V& v) const { return joined(first.scale(v), second.scale(v)); }
-  [[nodiscard]] std::string name(int k) const {
-    return k < First::size ? std::string(first.name(k)) : std::string(second.name(k - First::size));
-  }
-  template <class V>
-  [[nodiscard]] steering_type law(const double* x, const V& v, const std::optional<simulate::initial_condition>& start) const {
-    return control::make_by_phase({0, second_from}, first.law(x, v, start), second.law(x + First::size, v, start));
-  }
-
- private:
-  [[nodiscard]] static std::array<double, size> joined(const std::array<double, First::size>& a,
-                                                       const std::array<double, Second::size>& b) {
-    std::array<double, size> out{};
-    std::copy(a.begin(), a.end(), out.begin());
-    std::copy(b.begin(), b.end(), out.begin() + First::size);
-    return out;
-  }
-};
-
-/// A decision vector made of Parts, laid out in order; exactly one of them is a steering part.
-template <class... Parts>
+/// A decision vector made of Parts, laid out in order; exactly one of them is a steering part. Models
+/// mission::parameterisation_for<controls, Vehicle> for a Vehicle every part fits (control_part_for).
+template <control_part... Parts>
+  requires(((Parts::kind == control_kind::steering ? 1 : 0) + ... + 0) == 1)  // exactly one steering part
 class controls {
   static constexpr std::array<int, sizeof...(Parts)> sizes{Parts::size...};
   static constexpr std::size_t steering_index = [] {
-    constexpr std::array<bool, sizeof...(Parts)> is{steering_part<Parts>...};
+    constexpr std::array<bool, sizeof...(Parts)> is{(Parts::kind == control_kind::steering)...};
     std::size_t k = 0;
     while (!is[k]) ++k;
     return k;
   }();
 
  public:
-  static_assert(((steering_part<Parts> ? 1 : 0) + ...) == 1, "a control parameterisation needs exactly one steering part");
+  using part_types = std::tuple<Parts...>;
   static constexpr int num_variables = (Parts::size + ...);
   /// Where part k's slice starts in x.
   static constexpr std::array<int, sizeof...(Parts)> offsets = [] {
@@ -300,14 +128,14 @@ class controls {
   template <class V>
   void apply(const variables& x, V& v) const {
     for_each_part([&](const auto& p, int offset) {
-      if constexpr (requires { p.apply(x.data(), v); }) p.apply(x.data() + offset, v);
+      if constexpr (std::decay_t<decltype(p)>::kind == control_kind::vehicle) p.apply(x.data() + offset, v);
     });
   }
-  /// [s] the launch delay x sets (0 without a launch_delay_variable).
+  /// [s] the launch delay x sets (0 without a launch-delay part).
   [[nodiscard]] double launch_delay(const variables& x) const {
     double d = 0.0;
     for_each_part([&](const auto& p, int offset) {
-      if constexpr (requires { p.delay(x.data()); }) d += p.delay(x.data() + offset);
+      if constexpr (std::decay_t<decltype(p)>::kind == control_kind::launch_delay) d += p.delay(x.data() + offset);
     });
     return d;
   }
@@ -343,5 +171,8 @@ class controls {
   }
   std::tuple<Parts...> parts_{};
 };
+
+static_assert(control_part<payload_variable> && control_part<coast_variable<0>> && control_part<final_burn_variable<0>>);
+static_assert(control_part<launch_delay_variable>);
 
 }  // namespace lvtraj::mission

@@ -1,6 +1,9 @@
 #pragma once
-/// \file Objectives (see mission/concepts.hpp): the f a mission problem minimises, from its flight plan and flight.
+/// \file Objectives (models mission::objective, see mission/concepts/objective.hpp): the f a mission problem
+/// minimises, from its flight plan and flight.
 #include <string_view>
+
+#include "lvtraj/mission/concepts/objective.hpp"
 
 namespace lvtraj::mission {
 
@@ -34,5 +37,7 @@ struct minimum_time {
   [[nodiscard]] double value(const Plan&, const Flight& flight) const { return flight.final_time; }
   [[nodiscard]] double scale() const noexcept { return typical_s; }
 };
+
+static_assert(objective<maximum_payload> && objective<maximum_final_mass> && objective<minimum_time>);
 
 }  // namespace lvtraj::mission

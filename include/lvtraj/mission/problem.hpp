@@ -29,15 +29,32 @@
 
 namespace lvtraj::mission {
 
-/// \tparam Formulation the dynamics (dynamics::inertial_orbit_plane, planet_fixed or cartesian)
+/// What x makes of a problem's model: the vehicle as configured, its steering law, where the flight starts and
+/// Greenwich's sidereal angle at its lift-off (the environment's, turned by a launch delay). An objective's
+/// value() reads it (mission/concepts/objective.hpp).
+template <class Vehicle, class Steering>
+struct flight_plan {
+  Vehicle vehicle;
+  Steering steering;
+  std::optional<simulate::initial_condition> start;
+  double greenwich_sidereal_angle = 0.0;  ///< [rad]
+};
+
+/// The parts' concepts (mission/concepts.hpp) constrain the parameters:
+/// \tparam Formulation a dynamics::formulation (dynamics::inertial_orbit_plane, planet_fixed or cartesian)
 /// \tparam Vehicle     a vehicle::launch_vehicle type (the model)
-/// \tparam Controls    a mission::controls<Parts...>
+/// \tparam Atmosphere  an atmosphere::model
+/// \tparam Controls    a mission::controls<Parts...> whose parts fit the Vehicle (mission::parameterisation_for)
 /// \tparam Target      a mission::target
-/// \tparam Objective   mission::maximum_payload, maximum_final_mass or minimum_time
-/// \tparam Start       mission::from_pad, from_state or after_lower_flight<Law>
+/// \tparam Objective   a mission::objective_for the problem's flight plan and flight: maximum_payload, ...
+/// \tparam Start       a mission::start_policy: from_pad, from_state or after_lower_flight<Law>
 /// \tparam Path        mission::path_constraints<N> (N limits on path peaks: inequalities), or none
-template <class Formulation, class Vehicle, class Atmosphere, class Controls, target Target, class Objective,
-          class Start = from_pad, class Path = no_path_constraints>
+template <dynamics::formulation Formulation, class Vehicle, atmosphere::model Atmosphere, class Controls, target Target,
+          class Objective, class Start = from_pad, class Path = no_path_constraints>
+  requires parameterisation_for<Controls, Vehicle> &&
+           objective_for<Objective, flight_plan<Vehicle, typename Controls::steering_type>,
+                         simulate::flight_result_of<Formulation, Vehicle, typename Controls::steering_type>> &&
+           start_policy<Start, Formulation, Vehicle, dynamics::environment<Atmosphere>>
 class trajectory_problem {
  public:
   static constexpr int num_variables = Controls::num_variables;
@@ -55,14 +72,8 @@ class trajectory_problem {
   using steering_type = typename Controls::steering_type;
   using environment_type = dynamics::environment<Atmosphere>;
 
-  /// What x makes of the model: the vehicle as configured, its steering law, where the flight starts and
-  /// Greenwich's sidereal angle at its lift-off (the environment's, turned by a launch delay).
-  struct plan {
-    Vehicle vehicle;
-    steering_type steering;
-    std::optional<simulate::initial_condition> start;
-    double greenwich_sidereal_angle = 0.0;  ///< [rad]
-  };
+  /// What x makes of the model (flight_plan).
+  using plan = flight_plan<Vehicle, steering_type>;
 
   /// \param model the vehicle (its payload, coasts and burns are overwritten by the vehicle parts)
   /// \param flight the flights' integration settings

@@ -12,10 +12,10 @@
 /// pad, whose end (carrying the payload's derivatives) is the dual start of the upper one. Supported compositions
 /// (others return `supported = false`, and the caller falls back to finite differences): starts from_pad,
 /// from_state and after_lower_flight; parts payload_variable, coast_variable<I>, final_burn_variable<I>,
-/// launch_delay_variable and a steering part with `law_of` (polynomial_pitch_program; costate_free_program, whose
-/// z_0 takes the derivatives of beta_0, zhat_0 and the start state; law_program when its maker takes a span of any
-/// scalar, as gto_demo's); a target whose residuals are templated on the scalar (circular_orbit, keplerian_orbit);
-/// objectives maximum_payload, maximum_final_mass and minimum_time; no path constraints.
+/// launch_delay_variable and a steering part that is `differentiable` (its law_of: polynomial_pitch_program;
+/// costate_free_program, whose z_0 takes the derivatives of beta_0, zhat_0 and the start state; law_program when
+/// its maker takes a span of any scalar, as gto_demo's); a `differentiable` target (circular_orbit,
+/// keplerian_orbit); objectives maximum_payload, maximum_final_mass and minimum_time; no path constraints.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -99,7 +99,7 @@ template <std::size_t I, class Vehicle>
 [[nodiscard]] std::optional<std::size_t> coast_phase_of(const Vehicle& v) {
   const auto& el = v.template element<I>();
   const std::size_t first = phases_of<I>(v).first;
-  if constexpr (requires { el.free_coast_phase(); }) {
+  if constexpr (vehicle::is_sequence_v<std::decay_t<decltype(el)>>) {
     return first + el.free_coast_phase();
   } else {
     std::optional<std::size_t> at;
@@ -138,18 +138,11 @@ template <class Problem, class D>
 [[nodiscard]] consteval bool replayable() {
   using C = typename Problem::controls_type;
   using Start = typename Problem::start_type;
-  constexpr int m = Problem::num_constraints;
   constexpr bool known_start = std::is_same_v<Start, from_pad> || std::is_same_v<Start, from_state> ||
                                detail::is_after_lower_flight<Start>;
-  using steering = typename C::steering_part_type;
-  using dual_start = std::optional<simulate::basic_initial_condition<D>>;
-  constexpr bool dual_law = requires(const steering& s, const D* xd, const typename Problem::vehicle_type& v, const dual_start& a) {
-    s.law_of(xd, v, [](const auto&, std::size_t) { return D(0.0); }, a);
-  };
-  constexpr bool dual_target = requires(const typename Problem::target_type& t, const dynamics::basic_cartesian_state<D>& c,
-                                        const D& theta, const earth::spherical& e) {
-    { t.residuals(c, theta, e) } -> std::same_as<std::array<D, m>>;
-  };
+  // the traits the parts declare (mission/concepts/control_part.hpp, mission/concepts/target.hpp)
+  constexpr bool dual_law = C::steering_part_type::differentiable;
+  constexpr bool dual_target = Problem::target_type::differentiable;
   bool parts_known = true;
   detail::for_each_part_type(std::type_identity<C>{}, [&](auto tag, int) {
     using P = typename decltype(tag)::type;

@@ -1,18 +1,15 @@
 #pragma once
-/// \file Where a mission problem's flight starts: on the pad, at a fixed resumed state, or at the end of a lower
-/// flight under a fixed steering law that is flown again for every x (the hybrid method's atmospheric part, whose
-/// state depends on the payload). `start(vehicle, env, options)` returns a flight_start.
+/// \file Where a mission problem's flight starts (models mission::start_policy, see
+/// mission/concepts/start_policy.hpp): on the pad, at a fixed resumed state, or at the end of a lower flight under
+/// a fixed steering law that is flown again for every x (the hybrid method's atmospheric part, whose state depends
+/// on the payload). `start<F>(vehicle, env, options)` returns a flight_start.
 #include <cstddef>
 #include <optional>
 
+#include "lvtraj/mission/concepts/start_policy.hpp"
 #include "lvtraj/simulate/fly.hpp"
 
 namespace lvtraj::mission {
-
-struct flight_start {
-  bool ok = true;                                   ///< false: the lower flight did not reach its end
-  std::optional<simulate::initial_condition> at;    ///< nullopt: from the pad at t = 0
-};
 
 /// The state at the end of the last sub-phase a flight with a phase limit flew, after that sub-phase's jettison:
 /// where the next sub-phase resumes (the terminal event is the last; the sub-phase end is the one before it).

@@ -1,5 +1,5 @@
 #pragma once
-/// \file Injection targets (models mission::target, see mission/concepts.hpp): what the state at injection must be.
+/// \file Injection targets (models mission::target, see mission/concepts/target.hpp): what the state at injection must be.
 ///
 ///   circular_orbit          r = R_e + h, radial speed 0, horizontal speed sqrt(mu / r)   (paper, Eqs. 26-31)
 ///   elliptic_orbit<P>       perigee and apogee altitudes; injected at perigee (3 residuals) or anywhere (energy and
@@ -21,7 +21,7 @@
 #include "lvtraj/core/error.hpp"
 #include "lvtraj/dynamics/kinematics.hpp"
 #include "lvtraj/earth/spherical.hpp"
-#include "lvtraj/mission/concepts.hpp"
+#include "lvtraj/mission/concepts/target.hpp"
 
 namespace lvtraj::mission {
 
@@ -68,6 +68,7 @@ using orbit_vectors = basic_orbit_vectors<double>;
 /// and 29-31 in the 2nd's, which are the same three conditions on the inertial state).
 struct circular_orbit {
   static constexpr int num_residuals = 3;
+  static constexpr bool differentiable = true;  ///< residuals in any scalar
   double altitude = 0.0;  ///< [m]
 
   void validate(const earth::spherical& = earth::spherical{}) const {
@@ -96,6 +97,7 @@ enum class injection_point {
 template <injection_point Where = injection_point::free>
 struct elliptic_orbit {
   static constexpr int num_residuals = Where == injection_point::at_perigee ? 3 : 2;
+  static constexpr bool differentiable = false;  ///< residuals in double only
   double perigee_altitude = 0.0;  ///< [m]
   double apogee_altitude = 0.0;   ///< [m]
 
@@ -145,6 +147,7 @@ struct elliptic_orbit {
 /// momentum vector (3) and the eccentricity vector's components along the target's perifocal P and Q axes (2).
 struct keplerian_orbit {
   static constexpr int num_residuals = 5;
+  static constexpr bool differentiable = true;  ///< residuals in any scalar
   double semi_major_axis = 0.0;  ///< [m]
   double eccentricity = 0.0;     ///< [-] in [0, 1)
   double inclination = 0.0;      ///< [rad] in [0, pi]
@@ -199,6 +202,7 @@ struct keplerian_orbit {
 template <target T>
 struct inclined {
   static constexpr int num_residuals = T::num_residuals + 1;
+  static constexpr bool differentiable = false;  ///< residuals in double only
   T orbit;
   double inclination = 0.0;  ///< [rad] in [0, pi]
 

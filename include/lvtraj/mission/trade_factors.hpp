@@ -77,12 +77,12 @@ inline void perturb_element(vehicle::coast&, int, stage_parameter, double) {}
 
 template <class E>
 [[nodiscard]] double element_value(const E& e, int member, stage_parameter q) {
-  if constexpr (requires { e.stages; }) {
+  if constexpr (vehicle::is_parallel_v<E>) {
     double v = 0.0;
     int k = 0;
     boost::hana::for_each(e.stages, [&](const auto& s) { if (k++ == member) v = stage_value(s, q); });
     return v;
-  } else if constexpr (requires { e.second_burn_time; }) {
+  } else if constexpr (vehicle::is_restart_v<E>) {
     if (q == stage_parameter::thrust) return e.burn_thrust(e.second_burn_propellant(), e.second_burn_time).vacuum_thrust;
     return stage_value(e.stage, q);
   } else {
@@ -146,8 +146,8 @@ template <class Problem>
   boost::hana::for_each(problem.model().elements, [&](const auto& el) {
     using E = std::decay_t<decltype(el)>;
     const int members = [&] {
-      if constexpr (requires { E::size; }) return static_cast<int>(E::size);
-      else if constexpr (requires { el.num_groups; }) return static_cast<int>(el.num_stages + el.num_groups);  // a sequence
+      if constexpr (vehicle::is_parallel_v<E>) return static_cast<int>(E::size);
+      else if constexpr (vehicle::is_sequence_v<E>) return static_cast<int>(el.num_stages + el.num_groups);
       else return 1;
     }();
     if constexpr (!std::is_same_v<E, vehicle::coast>) for (int m = 0; m < members; ++m) {

@@ -53,6 +53,7 @@
 #include "lvtraj/dynamics/concepts.hpp"
 #include "lvtraj/dynamics/environment.hpp"
 #include "lvtraj/dynamics/orbital_elements.hpp"
+#include "lvtraj/simulate/initial_condition.hpp"
 #include "lvtraj/simulate/options.hpp"
 #include "lvtraj/simulate/path.hpp"
 #include "lvtraj/simulate/result.hpp"
@@ -62,20 +63,6 @@
 
 namespace lvtraj::simulate {
 
-/// Where and when a flight starts, if not on the pad at t = 0 with zero speed relative to the Earth.
-/// With `first_phase = 0` the flight starts at the first sub-phase with the vehicle's lift-off mass (state.mass
-/// is ignored). With `first_phase = k > 0` it resumes a flight at the start of the vehicle's k-th sub-phase
-/// (counted over all elements from 0) with the state's mass, e.g. from an event of an earlier flight: the
-/// hybrid method flies the atmospheric part once and the vacuum part many times from there.
-/// \tparam Scalar double; a dual number where the start carries derivatives (simulate/sensitivity.hpp)
-template <class Scalar>
-struct basic_initial_condition {
-  Scalar time = 0.0;                               ///< [s] since lift-off (the steering law's clock)
-  dynamics::basic_cartesian_state<Scalar> state{};  ///< inertial position and velocity, and the mass when resuming
-  std::size_t first_phase = 0;                     ///< sub-phase to start at
-};
-using initial_condition = basic_initial_condition<double>;
-
 /// Inertial state of a vehicle standing on the pad at t = 0: position on the sphere, velocity omega_E x r.
 [[nodiscard]] inline dynamics::cartesian_state on_pad(const earth::spherical& planet, const earth::site& s, double mass) {
   const double r = planet.radius() + s.altitude;
@@ -83,6 +70,10 @@ using initial_condition = basic_initial_condition<double>;
                           r * std::sin(s.latitude));
   return {R, Eigen::Vector3d(-planet.rotation_rate() * R[1], planet.rotation_rate() * R[0], 0.0), mass};
 }
+
+/// What fly<Formulation>(vehicle, env, steering, ...) returns.
+template <class Formulation, class Vehicle, class Steering>
+using flight_result_of = flight_result<state_size<Formulation, Steering>, Vehicle::max_events>;
 
 namespace detail {
 
@@ -97,7 +88,7 @@ class flight {
  public:
   static constexpr int n = state_size<Formulation, Steering>;
   using state_type = state_vector<Formulation, Steering>;
-  using result_type = flight_result<n, Vehicle::max_events>;
+  using result_type = flight_result_of<Formulation, Vehicle, Steering>;
   using stepper_type = decltype(Stepper::template make<state_type>(1.0, 1.0));
   static constexpr std::size_t max_breakpoints = [] {
     if constexpr (requires(const Steering& s) { s.breakpoints(); })

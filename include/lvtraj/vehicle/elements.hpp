@@ -295,6 +295,17 @@ struct restart {
   }
 };
 
+/// Which element an element type is: a parallel group, a restartable stage (the mission layer asks by type, not by
+/// probing for a member). vehicle::is_sequence_v (vehicle/sequence.hpp) says the same of a sequence.
+template <class E>
+inline constexpr bool is_parallel_v = false;
+template <class... Stages>
+inline constexpr bool is_parallel_v<parallel<Stages...>> = true;
+template <class E>
+inline constexpr bool is_restart_v = false;
+template <class Stage>
+inline constexpr bool is_restart_v<restart<Stage>> = true;
+
 /// The coast duration of an element that has one (a coast, or a restartable stage's coast between its burns):
 /// what the optimisers vary. `has_coast_v<E>` says whether E has one.
 [[nodiscard]] inline double& coast_duration(coast& e) noexcept { return e.duration; }

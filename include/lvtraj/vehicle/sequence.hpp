@@ -290,6 +290,12 @@ struct sequence {
   }
 };
 
+/// Whether an element type is a sequence<> (as vehicle::is_parallel_v, vehicle/elements.hpp).
+template <class E>
+inline constexpr bool is_sequence_v = false;
+template <class A, std::size_t S, std::size_t G>
+inline constexpr bool is_sequence_v<sequence<A, S, G>> = true;
+
 /// The free coast of a sequence (sequence::free_coast_stage): what coast_variable<I> varies.
 template <class A, std::size_t S, std::size_t G>
 [[nodiscard]] double& coast_duration(sequence<A, S, G>& e) {
