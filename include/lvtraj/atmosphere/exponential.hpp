@@ -9,6 +9,7 @@ namespace lvtraj::atmosphere {
 
 class exponential {
  public:
+  static constexpr bool has_kinks = false;  ///< smooth
   /// \param rho0 sea-level density [kg/m^3]; \param scale_height H [m]; \param temperature isothermal T [K].
   explicit exponential(double rho0 = 1.225, double scale_height = 7200.0, double temperature = 288.15)
       : rho0_(rho0), scale_height_(scale_height), temperature_(temperature) {

@@ -12,6 +12,7 @@ namespace lvtraj::atmosphere {
 
 class selectable {
  public:
+  static constexpr bool has_kinks = true;  ///< US76's; none for the others
   selectable() = default;  // US76
   selectable(us76 a) : model_(a) {}          // NOLINT: implicit by design, any model converts
   selectable(exponential a) : model_(a) {}   // NOLINT

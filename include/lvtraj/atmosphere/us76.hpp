@@ -23,6 +23,7 @@ namespace lvtraj::atmosphere {
 
 class us76 {
  public:
+  static constexpr bool has_kinks = true;  ///< the layer bases: kinks()
   static constexpr double g0 = 9.80665;          ///< [m/s^2] US76 Eq. 2 constant g0'
   static constexpr double r_star = 8.31432;      ///< [J/(mol K)] US76 universal gas constant
   static constexpr double molar_mass = 0.0289644;///< [kg/mol] US76 sea-level mean molecular weight M0

@@ -5,6 +5,7 @@
 namespace lvtraj::atmosphere {
 
 struct vacuum {
+  static constexpr bool has_kinks = false;
   template <class Scalar>
   [[nodiscard]] state<Scalar> at(const Scalar& /*h*/) const {
     // The speed of sound is a formal 1 m/s so that a Mach number stays finite; nothing depends on it here.

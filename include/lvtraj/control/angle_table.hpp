@@ -32,6 +32,7 @@ template <std::size_t N, class P = double>
 struct angle_table {
   static_assert(N >= 1);
   static constexpr int extra_states = 0;
+  static constexpr law_traits traits{.breakpoints = true};  ///< the vertical rise's end and the nodes
   static constexpr std::size_t parameter_count = 2 * N;
   std::array<double, N> time{};   ///< [s] since lift-off, strictly increasing
   std::array<P, N> pitch{};       ///< [rad] above the local horizontal, in [-90, 90] deg

@@ -16,6 +16,7 @@
 #include <array>
 #include <cstddef>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 #include "lvtraj/control/steering.hpp"
@@ -23,16 +24,6 @@
 #include "lvtraj/core/scalar.hpp"
 
 namespace lvtraj::control {
-
-namespace detail {
-template <class S>
-constexpr std::size_t breakpoint_count() {
-  if constexpr (requires(const S& s) { s.breakpoints(); })
-    return std::tuple_size_v<std::decay_t<decltype(std::declval<const S&>().breakpoints())>>;
-  else
-    return 0;
-}
-}  // namespace detail
 
 template <steering_law... Laws>
 struct by_phase {
@@ -48,6 +39,12 @@ struct by_phase {
   static constexpr int clock = offset_of(count);  ///< index of the segment start time
   static constexpr int extra_states = clock + 1;
   static constexpr bool needs_inertial_state = (control::needs_inertial_state<Laws> || ...);
+  /// Its laws' states and its clock start from the state where each segment starts; it has every law's
+  /// breakpoints (none, possibly) and reads the inertial vectors where the active law does.
+  static constexpr law_traits traits{.start = extra_start::from_state,
+                                     .inertial = needs_inertial_state ? inertial_vectors::per_phase : inertial_vectors::never,
+                                     .breakpoints = true,
+                                     .phase_hook = true};
 
   std::tuple<Laws...> laws;
   std::array<std::size_t, count> first{};  ///< first sub-phase of each law's segment
@@ -58,9 +55,7 @@ struct by_phase {
       if (!(first[j] > first[j - 1]))
         throw invalid_input(label("by_phase").at("first", static_cast<int>(j)).str(), static_cast<double>(first[j]),
                             "strictly increasing");
-    each([](const auto& law, auto) {
-      if constexpr (requires { law.validate(); }) law.validate();
-    });
+    each([](const auto& law, auto) { law.validate(); });
   }
 
   /// Whether the law flying sub-phase `phase` reads the inertial vectors (the others do not pay for them).
@@ -84,7 +79,7 @@ struct by_phase {
       using L = std::decay_t<decltype(law)>;
       if constexpr (L::extra_states > 0) {
         std::array<double, L::extra_states> mine{};  // a law that starts only from a state: zero until its segment
-        if constexpr (requires { law.initial_extra(); }) mine = law.initial_extra();
+        if constexpr (L::traits.start == extra_start::fixed) mine = law.initial_extra();
         for (int k = 0; k < L::extra_states; ++k) e[offset + k] = mine[k];
       }
     });
@@ -97,7 +92,7 @@ struct by_phase {
     const std::size_t j = segment_of(c.phase);
     if (c.phase == first[j]) start_segment(j, c, extra);
     with(j, [&](const auto& law, auto offset) {
-      if constexpr (requires { law.on_phase_start(c, extra); }) law.on_phase_start(segment_context(c, extra), extra + offset);
+      if constexpr (std::decay_t<decltype(law)>::traits.phase_hook) law.on_phase_start(segment_context(c, extra), extra + offset);
     });
   }
 
@@ -116,11 +111,11 @@ struct by_phase {
     });
   }
 
-  [[nodiscard]] std::array<double, (detail::breakpoint_count<Laws>() + ... + 0)> breakpoints() const {
-    std::array<double, (detail::breakpoint_count<Laws>() + ... + 0)> b{};
+  [[nodiscard]] std::array<double, (breakpoint_count<Laws> + ... + 0)> breakpoints() const {
+    std::array<double, (breakpoint_count<Laws> + ... + 0)> b{};
     std::size_t n = 0;
     each([&](const auto& law, auto) {
-      if constexpr (requires { law.breakpoints(); })
+      if constexpr (std::decay_t<decltype(law)>::traits.breakpoints)
         for (const double t : law.breakpoints()) b[n++] = t;
     });
     return b;

@@ -31,6 +31,7 @@ namespace lvtraj::control {
 template <class P>
 struct basic_costate_free {
   static constexpr int extra_states = 2;  // [beta, z]
+  static constexpr law_traits traits{.start = extra_start::fixed};  ///< beta0, z0
   P beta0 = 0.0;  ///< [rad] pitch at the start of the indirect phase
   P z0 = 0.0;     ///< [m^2/s] Eq. 41's z at the start
 
@@ -83,6 +84,7 @@ static_assert(steering_law<costate_free>);
 /// Parameter layout: `parameter_count = 2`, x = [beta0_deg, zhat0].
 struct costate_free_scaled {
   static constexpr int extra_states = 2;  // [beta, z]
+  static constexpr law_traits traits{.start = extra_start::from_state};  ///< from the radius and speed there
   static constexpr std::size_t parameter_count = 2;
   double beta0 = 0.0;  ///< [rad] pitch at the start, |beta_0| < 1.5
   double zhat0 = 0.0;  ///< r_0 beta_dot_0 / v_0 - 1: -1 holds the local horizontal, -2 an inertially fixed direction

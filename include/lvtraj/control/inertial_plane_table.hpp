@@ -36,7 +36,7 @@ template <std::size_t N, bool Yaw = true>
 struct inertial_plane_table {
   static_assert(N >= 1);
   static constexpr int extra_states = 0;
-  static constexpr bool needs_inertial_state = true;
+  static constexpr law_traits traits{.inertial = inertial_vectors::always, .breakpoints = true};
   static constexpr std::size_t yaw_count = Yaw ? N : 0;
   static constexpr std::size_t parameter_count = N + yaw_count + 1;
   std::array<double, N> time{};   ///< [s] since lift-off, strictly increasing

@@ -24,6 +24,7 @@ namespace lvtraj::control {
 
 struct linear_tangent {
   static constexpr int extra_states = 0;
+  static constexpr law_traits traits{};  ///< smooth, in-plane: nothing beyond the common members
   static constexpr std::size_t parameter_count = 4;
   double pitch0 = 0.0;    ///< beta_0 [rad] at the phase start, in (-90, 90) deg
   double tan_rate = 0.0;  ///< c [1/s]: the rate at which tan(beta) decreases

@@ -15,6 +15,7 @@ template <std::size_t N>
 struct pitch_table {
   static_assert(N >= 1);
   static constexpr int extra_states = 0;
+  static constexpr law_traits traits{.breakpoints = true};  ///< the nodes
   std::array<double, N> time{};   ///< [s], strictly increasing
   std::array<double, N> pitch{};  ///< [rad]
   double yaw = 0.0;               ///< [rad], constant

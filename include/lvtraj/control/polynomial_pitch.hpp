@@ -27,6 +27,7 @@ namespace lvtraj::control {
 template <class P>
 struct basic_polynomial_pitch {
   static constexpr int extra_states = 0;
+  static constexpr law_traits traits{.breakpoints = true};  ///< t_v, t_b1, t_bf
   P t_v = 0.0;    ///< [s] end of the vertical rise
   P t_b1 = 0.0;   ///< [s] first knot (first-stage burnout)
   P t_bf = 0.0;   ///< [s] final burnout, where beta reaches 0

@@ -33,7 +33,7 @@ namespace lvtraj::control {
 
 struct primer_vector {
   static constexpr int extra_states = 6;  // [p (3), p' (3)], inertial
-  static constexpr bool needs_inertial_state = true;
+  static constexpr law_traits traits{.start = extra_start::from_state, .inertial = inertial_vectors::always};
   static constexpr std::size_t parameter_count = 5;
   double pitch0 = 0.0;              ///< [rad] direction of p at the start, above the local horizontal
   double yaw0 = 0.0;                ///< [rad] direction of p at the start, out of the orbit plane

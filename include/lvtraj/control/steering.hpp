@@ -1,28 +1,35 @@
 #pragma once
 /// \file The steering-law concept.
 ///
-/// A steering law S is an immutable policy that gives the thrust direction from time and state:
+/// A steering law S is an immutable policy that gives the thrust direction from time and state. It declares what
+/// it has beyond the common members in `S::traits` (a control::law_traits), and the concept requires the members
+/// that follow, so a member missing or misspelt is an error rather than a feature the simulator skips:
 ///   - `S::extra_states` : int constant >= 0, states the law integrates itself (the costate-free law's beta and z,
 ///     the primer vector). They are appended to the formulation's state at compile time and ride through the same
 ///     stepper;
+///   - `S::traits` : control::law_traits (below);
 ///   - `s.angles(ctx, extra)` : `dynamics::thrust_angles<Scalar>` (pitch above the local horizontal, yaw out of
 ///     the instantaneous orbit plane of r and the inertial velocity) from a `steering_context<Scalar>` and a
 ///     pointer to its extra states. The angles are the one output of every law; a law that naturally gives a
 ///     direction (a primer vector) projects it on the context's local basis with `angles_along(ctx, d)`, which
 ///     `dynamics::thrust_direction` inverts exactly;
-///   - when extra_states > 0: `s.derivative(ctx, extra, dextra)` writes their rates, and either
-///     `s.initial_extra()` returns their values at lift-off (or at the start of a resumed flight), or
-///     `s.initial_extra_at(ctx)` computes them from the state where the flight starts (the primer law scales its
-///     parameters by the local frame there);
-///   - optionally `S::needs_inertial_state` (a `static constexpr bool`): when true, the context's inertial vectors
-///     (position, velocity and the local basis in inertial coordinates) are filled; otherwise they are left
-///     uninitialised and cost nothing (the 1st formulation works in its local frame and never forms them);
-///     A law that reads them in some sub-phases only may say so with `s.needs_inertial_state_in(phase)`;
-///   - optionally `s.on_phase_start(ctx, extra)`: called by the simulator at the start of every sub-phase it flies
-///     (the first included, after the initial values), with a double context at that instant, so that a law can
-///     (re)initialise its extra states when its phase begins (`control::by_phase`);
-///   - optionally `s.breakpoints()`: a fixed-size std::array of times where the law has kinks; the simulator ends
-///     steps there as it does at phase boundaries.
+///   - `s.validate()` : throws lvtraj::invalid_input for a meaningless law, before any flight;
+///   - when extra_states > 0: `s.derivative(ctx, extra, dextra)` writes their rates, and traits.start says where
+///     they start: extra_start::fixed, `s.initial_extra()` returns their values at lift-off (or at the start of a
+///     resumed flight); extra_start::from_state, `s.initial_extra_at(ctx)` computes them from the state where the
+///     flight starts (the primer law scales its parameters by the local frame there). extra_states == 0 is
+///     extra_start::none;
+///   - traits.inertial: inertial_vectors::always, the context's inertial vectors (position, velocity and the local
+///     basis in inertial coordinates) are filled; never (the default), they are left uninitialised and cost
+///     nothing (the 1st formulation works in its local frame and never forms them); per_phase, a law that reads
+///     them in some sub-phases only says where with `s.needs_inertial_state_in(phase)` : bool;
+///   - traits.phase_hook: `s.on_phase_start(ctx, extra)` is called by the simulator at the start of every
+///     sub-phase it flies (the first included, after the initial values), with a double context at that instant,
+///     so that a law can (re)initialise its extra states when its phase begins (`control::by_phase`);
+///   - traits.breakpoints: `s.breakpoints()` is a fixed-size std::array of times where the law has kinks; the
+///     simulator ends steps there as it does at phase boundaries.
+/// Laws: angles and derivative are pure functions of the context and the extra states, smooth between
+/// breakpoints and sub-phase starts, written once against the scalar.
 ///
 /// Parameter layout (for a control parameterisation that maps a decision vector x to a law): each family with free
 /// parameters has `S::parameter_count`, `S::parameter_name(i)` (the unit in the name: "pitch_node[3]_deg",
@@ -40,6 +47,9 @@
 #include <concepts>
 #include <cstddef>
 #include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 
 #include "lvtraj/core/scalar.hpp"
 #include "lvtraj/dynamics/forces.hpp"
@@ -70,20 +80,38 @@ struct steering_context {
   [[nodiscard]] Scalar time_in_phase() const { return t - phase_start; }
 };
 
-/// True when the law reads the context's inertial vectors (`S::needs_inertial_state`).
-template <class S>
-inline constexpr bool needs_inertial_state = [] {
-  if constexpr (requires { S::needs_inertial_state; }) return static_cast<bool>(S::needs_inertial_state);
-  else return false;
-}();
+/// Where a law's own states start (law_traits::start).
+enum class extra_start {
+  none,       ///< it has none (extra_states == 0)
+  fixed,      ///< `s.initial_extra()`: their values at lift-off or at a resumed start, known before the flight
+  from_state  ///< `s.initial_extra_at(ctx)`: from the state where the flight (or the law's segment) starts
+};
 
-/// Whether the law reads the inertial vectors in sub-phase `phase`: S::needs_inertial_state, narrowed by an
-/// optional `s.needs_inertial_state_in(phase)` (control::by_phase: only while a law that needs them is active).
+/// In which sub-phases a law reads the context's inertial vectors (law_traits::inertial).
+enum class inertial_vectors {
+  never,     ///< in none: they are left uninitialised
+  always,    ///< in every sub-phase
+  per_phase  ///< where `s.needs_inertial_state_in(phase)` says so (control::by_phase)
+};
+
+/// What a steering law has beyond the members every law has (`static constexpr law_traits traits{...}`).
+struct law_traits {
+  extra_start start = extra_start::none;
+  inertial_vectors inertial = inertial_vectors::never;
+  bool breakpoints = false;  ///< `s.breakpoints()`: the times of its kinks
+  bool phase_hook = false;   ///< `s.on_phase_start(ctx, extra)` at every sub-phase start
+};
+
+/// True when the law reads the context's inertial vectors in some sub-phase.
+template <class S>
+inline constexpr bool needs_inertial_state = S::traits.inertial != inertial_vectors::never;
+
+/// Whether the law reads the inertial vectors in sub-phase `phase` (control::by_phase: only while a law that needs
+/// them is active).
 template <class S>
 [[nodiscard]] bool needs_inertial_state_in(const S& s, std::size_t phase) {
-  if constexpr (!needs_inertial_state<S>) return false;
-  else if constexpr (requires { s.needs_inertial_state_in(phase); }) return s.needs_inertial_state_in(phase);
-  else return true;
+  if constexpr (S::traits.inertial == inertial_vectors::per_phase) return s.needs_inertial_state_in(phase);
+  else return S::traits.inertial == inertial_vectors::always;
 }
 
 /// Pitch and yaw of the unit direction d (inertial coordinates) in the context's local basis: the inverse of
@@ -98,18 +126,45 @@ template <class Scalar>
   return {atan2(d.dot(c.up), d.dot(c.e_theta)), asin(value(along_h) > 1 ? Scalar(1) : (value(along_h) < -1 ? Scalar(-1) : along_h))};
 }
 
+/// The members every law has.
 template <class S>
-concept steering_law = requires {
+concept steering_law_common = requires {
   { S::extra_states } -> std::convertible_to<int>;
-} && requires(const S& s, const steering_context<double>& c, const double* extra) {
+  { S::traits } -> std::convertible_to<law_traits>;
+} && (S::extra_states >= 0) && requires(const S& s, const steering_context<double>& c, const double* extra) {
   { s.angles(c, extra) } -> std::same_as<dynamics::thrust_angles<double>>;
-} && (S::extra_states == 0 || requires(const S& s, const steering_context<double>& c, const double* x, double* dx) {
-  s.derivative(c, x, dx);
-} && (requires(const S& s) {
-  { s.initial_extra() } -> std::convertible_to<std::array<double, S::extra_states>>;
-} || requires(const S& s, const steering_context<double>& c) {
-  { s.initial_extra_at(c) } -> std::convertible_to<std::array<double, S::extra_states>>;
-}));
+  s.validate();
+};
+
+/// A law's own states: their rates and where they start, as traits.start says.
+template <class S>
+concept extra_state_members =
+    ((S::extra_states == 0) == (S::traits.start == extra_start::none)) &&
+    (S::extra_states == 0 || requires(const S& s, const steering_context<double>& c, const double* x, double* dx) {
+      s.derivative(c, x, dx);
+    }) &&
+    (S::traits.start != extra_start::fixed || requires(const S& s) {
+      { s.initial_extra() } -> std::convertible_to<std::array<double, S::extra_states>>;
+    }) &&
+    (S::traits.start != extra_start::from_state || requires(const S& s, const steering_context<double>& c) {
+      { s.initial_extra_at(c) } -> std::convertible_to<std::array<double, S::extra_states>>;
+    });
+
+/// The members traits.inertial, traits.phase_hook and traits.breakpoints call for.
+template <class S>
+concept declared_members =
+    (S::traits.inertial != inertial_vectors::per_phase || requires(const S& s, std::size_t phase) {
+      { s.needs_inertial_state_in(phase) } -> std::convertible_to<bool>;
+    }) &&
+    (!S::traits.phase_hook || requires(const S& s, const steering_context<double>& c, double* extra) {
+      s.on_phase_start(c, extra);
+    }) &&
+    (!S::traits.breakpoints || requires(const S& s) {
+      std::tuple_size<std::remove_cvref_t<decltype(s.breakpoints())>>::value;
+    });
+
+template <class S>
+concept steering_law = steering_law_common<S> && extra_state_members<S> && declared_members<S>;
 
 /// A law with the parameter layout above.
 template <class S>
@@ -119,12 +174,21 @@ concept parameterised = requires(const S& s, std::size_t i) {
   { s.parameters() } -> std::convertible_to<std::array<double, S::parameter_count>>;
 };
 
-/// The law's extra states where a flight (or its segment) starts in context c: initial_extra_at(c) if the law has
-/// it, else initial_extra().
+/// The law's extra states where a flight (or its segment) starts in context c: initial_extra_at(c) or
+/// initial_extra(), as traits.start says.
 template <class S>
 [[nodiscard]] std::array<double, S::extra_states> start_extra(const S& s, const steering_context<double>& c) {
-  if constexpr (requires { s.initial_extra_at(c); }) return s.initial_extra_at(c);
+  if constexpr (S::traits.start == extra_start::from_state) return s.initial_extra_at(c);
   else return s.initial_extra();
 }
+
+/// The number of the law's breakpoints (0 without traits.breakpoints).
+template <class S>
+inline constexpr std::size_t breakpoint_count = [] {
+  if constexpr (S::traits.breakpoints)
+    return std::tuple_size_v<std::remove_cvref_t<decltype(std::declval<const S&>().breakpoints())>>;
+  else
+    return std::size_t{0};
+}();
 
 }  // namespace lvtraj::control

@@ -17,6 +17,7 @@
 #include "lvtraj/deck/reader.hpp"
 #include "lvtraj/dynamics/environment.hpp"
 #include "lvtraj/mission/controls.hpp"
+#include "lvtraj/simulate/options.hpp"
 #include "lvtraj/vehicle/sequence.hpp"
 
 namespace lvtraj::deck {

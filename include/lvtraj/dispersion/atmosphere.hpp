@@ -62,6 +62,8 @@ struct density_profile {
 template <atmosphere::model A, std::size_t Nodes>
 class scaled_density {
  public:
+  /// Its base's kinks are not listed (steps are not landed on them), and the nodes' slope changes are not either.
+  static constexpr bool has_kinks = false;
   scaled_density() = default;
   explicit scaled_density(A base) : base_(std::move(base)) {}
   /// \param scale relative deviation of the whole profile (> -1)

@@ -5,8 +5,8 @@
 /// right-hand side (simulate/rhs.hpp) by an odeint controlled stepper in a hand-written stepping loop. The last
 /// step of a sub-phase is shortened to land exactly on its end, so no step straddles an ignition, a burnout, a
 /// jettison or a coast end; the event's jettison is then applied to the mass and the next sub-phase starts. A
-/// fairing jettison and the steering law's `breakpoints()` (if it has them: the pitch program's knots) are landed
-/// on the same way. A fairing whose jettison time is at or before a phase start is jettisoned there. A fairing on
+/// fairing jettison and the steering law's `breakpoints()` (a law with traits.breakpoints: the pitch program's
+/// knots) are landed on the same way. A fairing whose jettison time is at or before a phase start is jettisoned there. A fairing on
 /// the heat-flux rule (vehicle/vehicle.hpp) is watched at every step end; the step in which q V_rel falls through
 /// the limit is re-taken to the crossing time, located on the step's interpolant, and the jettison lands there.
 /// The flight stops with a status on ground impact, a non-finite state, a collapsed step, the step limit or the
@@ -14,14 +14,14 @@
 ///
 /// Step control: the step size comes from options.controller (the PI controller of
 /// simulate/step_control.hpp by default), and, with options.land_on_atmosphere_kinks, a step that would cross an
-/// altitude where the atmosphere has a kink (`kinks()`: US76's layer bases) is shortened to end there, the crossing
-/// time predicted from the radial speed and its change over the last step; a step so shortened, like one shortened
-/// to a boundary, leaves the controller's proposal for the next one. Steps are taken out of place from the saved
+/// altitude where the atmosphere has a kink (an atmosphere with `has_kinks`: `kinks()`, US76's layer bases) is
+/// shortened to end there, the crossing time predicted from the radial speed and its change over the last step; a
+/// step so shortened, like one shortened to a boundary, leaves the controller's proposal for the next one. Steps are taken out of place from the saved
 /// previous state, so an accepted step is not copied back.
 ///
 /// Steering: the law sees the running sub-phase index and the sub-phase's start time in its context; at every
-/// sub-phase start it may (re)initialise its extra states (initial_extra_at at the first one flown, then
-/// on_phase_start at each: control/steering.hpp, control/by_phase.hpp).
+/// sub-phase start it may (re)initialise its extra states, as its traits say (initial_extra_at at the first one
+/// flown, then on_phase_start at each: control/steering.hpp, control/by_phase.hpp).
 ///
 /// Formulations with a singular start (`F::startup_chart`, dynamics/concepts.hpp: the planet-fixed one at V = 0
 /// and gamma = 90 deg, the 1st one in an equatorial orbit plane) are started in the Cartesian chart and switched
@@ -77,12 +77,6 @@ using flight_result_of = flight_result<state_size<Formulation, Steering>, Vehicl
 
 namespace detail {
 
-/// An atmosphere that lists the altitudes of its kinks (atmosphere/concepts.hpp).
-template <class A>
-concept has_kinks = requires(const A& a) {
-  { a.kinks() } -> std::convertible_to<std::span<const double>>;
-};
-
 template <class Formulation, class Stepper, class Vehicle, class Atmosphere, class Steering>
 class flight {
  public:
@@ -90,12 +84,7 @@ class flight {
   using state_type = state_vector<Formulation, Steering>;
   using result_type = flight_result_of<Formulation, Vehicle, Steering>;
   using stepper_type = decltype(Stepper::template make<state_type>(1.0, 1.0));
-  static constexpr std::size_t max_breakpoints = [] {
-    if constexpr (requires(const Steering& s) { s.breakpoints(); })
-      return std::tuple_size_v<std::decay_t<decltype(std::declval<const Steering&>().breakpoints())>>;
-    else
-      return std::size_t{0};
-  }();
+  static constexpr std::size_t max_breakpoints = control::breakpoint_count<Steering>;
   static constexpr bool fsal =
       std::is_same_v<typename stepper_type::stepper_type::stepper_category, odeint::explicit_error_stepper_fsal_tag>;
 
@@ -117,7 +106,7 @@ class flight {
     r_ = c0.position.norm();
     r_dot_ = c0.position.dot(c0.velocity) / r_;
     r_ddot_ = 0.0;
-    if constexpr (requires { steering_.initial_extra(); }) {  // else initial_extra_at(), when the first phase starts
+    if constexpr (Steering::traits.start == control::extra_start::fixed) {  // else initial_extra_at(), at the first phase
       const auto e = steering_.initial_extra();
       for (int j = 0; j < Steering::extra_states; ++j) x_[Formulation::size + j] = e[j];
     }
@@ -211,7 +200,7 @@ class flight {
     // program), so that no step straddles a mass or a control discontinuity.
     std::array<double, max_breakpoints + 1> cuts{};
     std::size_t n = 0;
-    if constexpr (requires { steering_.breakpoints(); })
+    if constexpr (Steering::traits.breakpoints)
       for (const double b : steering_.breakpoints())
         if (b > t_ && b < t_end) cuts[n++] = b;
     const auto& fairing = vehicle_.payload_fairing;
@@ -245,8 +234,8 @@ class flight {
   /// initial_extra_at), then its on_phase_start hook (control::by_phase starts a segment's law there).
   template <class Aero>
   void start_steering(const vehicle::phase<Aero>& ph) {
-    constexpr bool at_start = requires(const control::steering_context<double>& c) { steering_.initial_extra_at(c); };
-    constexpr bool hook = requires(const control::steering_context<double>& c, double* e) { steering_.on_phase_start(c, e); };
+    constexpr bool at_start = Steering::traits.start == control::extra_start::from_state;
+    constexpr bool hook = Steering::traits.phase_hook;
     if constexpr (at_start || hook) {
       double* extra = x_.data() + Formulation::size;
       const auto ctx = startup_ ? startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, t_}.context_at(x_, t_)
@@ -282,7 +271,7 @@ class flight {
       bool last = t_ + dt >= t_end;
       if (last) dt = t_end - t_;
       double kink = std::numeric_limits<double>::quiet_NaN();  // the kink altitude the step is shortened to land on
-      if constexpr (has_kinks<Atmosphere>) {
+      if constexpr (Atmosphere::has_kinks) {
         if (opt_.land_on_atmosphere_kinks) {
           double k = 0.0;
           const double tau = time_to_kink(dt, k);
@@ -544,7 +533,7 @@ template <dynamics::formulation Formulation, class Stepper = dormand_prince5, cl
   opt.validate();
   env.validate();
   vehicle.validate();
-  if constexpr (requires { steering.validate(); }) steering.validate();
+  steering.validate();
   if (ic) {
     check::finite("initial_condition.time", ic->time);
     if (!ic->state.position.allFinite() || !ic->state.velocity.allFinite())

@@ -146,15 +146,8 @@ class dual_replay {
   static constexpr int n = state_size<Formulation, Law>;
   using state_type = Eigen::Matrix<D, n, 1>;
   using terms_type = dual_vehicle_terms<D, max_phases_of<Vehicle>>;
-  static constexpr bool starts_own_states = requires(const Law& l, const control::steering_context<double>& c, double* e) {
-    l.initial_extra_at(c);
-  } || requires(const Law& l, const control::steering_context<double>& c, double* e) { l.on_phase_start(c, e); };
-  static constexpr std::size_t max_breakpoints = [] {
-    if constexpr (requires(const Law& l) { l.breakpoints(); })
-      return std::tuple_size_v<std::decay_t<decltype(std::declval<const Law&>().breakpoints())>>;
-    else
-      return std::size_t{0};
-  }();
+  static constexpr bool starts_own_states = Law::traits.start == control::extra_start::from_state || Law::traits.phase_hook;
+  static constexpr std::size_t max_breakpoints = control::breakpoint_count<Law>;
 
   dual_replay(const Vehicle& v, const dynamics::environment<Atmosphere>& env, const Law& law, const terms_type& terms,
               const step_log& log, const std::optional<basic_initial_condition<D>>& start, std::size_t phase_limit)
@@ -181,7 +174,7 @@ class dual_replay {
     // the formulation's coordinate changes are templates on the scalar (dynamics::formulation)
     if (startup_) dynamics::cartesian::from_cartesian(c0, t_, env_.planet, x_);
     else Formulation::from_cartesian(c0, t_, env_.planet, x_);
-    if constexpr (Law::extra_states > 0) {  // the law's own states, as fly() starts them
+    if constexpr (Law::traits.start == control::extra_start::fixed) {  // the law's own states, as fly() starts them
       const auto e = law_.initial_extra();
       for (int j = 0; j < Law::extra_states; ++j) x_[Formulation::size + j] = D(e[static_cast<std::size_t>(j)]);
     }
