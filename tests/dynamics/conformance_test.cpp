@@ -4,8 +4,10 @@
 #include <cmath>
 
 #include "lvtraj/atmosphere/exponential.hpp"
+#include "lvtraj/atmosphere/selectable.hpp"
 #include "lvtraj/atmosphere/us76.hpp"
 #include "lvtraj/atmosphere/vacuum.hpp"
+#include "lvtraj/dispersion/atmosphere.hpp"
 #include "lvtraj/dynamics/cartesian.hpp"
 #include "lvtraj/dynamics/inertial_orbit_plane.hpp"
 #include "lvtraj/dynamics/planet_fixed.hpp"
@@ -22,6 +24,38 @@ template <class F>
 class FormulationConformance : public ::testing::Test {};
 using formulations = ::testing::Types<dynamics::cartesian, dynamics::inertial_orbit_plane, dynamics::planet_fixed>;
 TYPED_TEST_SUITE(FormulationConformance, formulations);
+
+TYPED_TEST(FormulationConformance, ModelsTheConcept) { static_assert(dynamics::formulation<TypeParam>); }
+
+TYPED_TEST(FormulationConformance, RadiusAndRadialSpeedAreTheCartesianStates) {
+  Eigen::Matrix<double, 7, 1> s;
+  TypeParam::from_cartesian(sample, 0.0, spherical_earth, s);
+  const double r = sample.position.norm();
+  EXPECT_NEAR(TypeParam::radius(s), r, 1e-8);
+  EXPECT_NEAR(TypeParam::radial_speed(s), sample.position.dot(sample.velocity) / r, 1e-9);
+  EXPECT_EQ(s[TypeParam::size - 1], sample.mass);  // the mass is the last state
+}
+
+// Where a formulation may take over from the Cartesian chart (regular at v), it is not singular at v / 2.
+TYPED_TEST(FormulationConformance, StartupChartPredicatesAgree) {
+  if constexpr (TypeParam::startup_chart) {
+    const double v_min = 50.0;  // simulate::options::planet_fixed_min_horizontal_speed's default
+    for (const double scale : {1.0, 0.1, 0.02, 0.012}) {  // down to a few tens of m/s of horizontal speed
+      cartesian_state c = sample;
+      c.velocity *= scale;
+      Eigen::Matrix<double, 7, 1> s;
+      TypeParam::from_cartesian(c, 0.0, spherical_earth, s);
+      if (TypeParam::regular(c, spherical_earth, v_min)) {
+        EXPECT_FALSE(TypeParam::singular(s, 0.5 * v_min)) << scale;
+      }
+    }
+    // rising vertically from the equator (no horizontal speed relative to the Earth, an equatorial orbit plane):
+    // singular in both charts
+    const double R = spherical_earth.radius();
+    const cartesian_state pad{{R, 0.0, 0.0}, {10.0, spherical_earth.rotation_rate() * R, 0.0}, 1.0};
+    EXPECT_FALSE(TypeParam::regular(pad, spherical_earth, v_min));
+  }
+}
 
 TYPED_TEST(FormulationConformance, RoundTripsThroughCartesian) {
   for (const double t : {0.0, 1234.0}) {  // 1234 s: the Earth has turned (planet-fixed coordinates)
@@ -73,8 +107,24 @@ TYPED_TEST(FormulationConformance, GravityAloneGivesTheKeplerAcceleration) {
 
 template <class A>
 class AtmosphereConformance : public ::testing::Test {};
-using atmospheres = ::testing::Types<atmosphere::us76, atmosphere::exponential, atmosphere::vacuum>;
+using atmospheres = ::testing::Types<atmosphere::us76, atmosphere::exponential, atmosphere::vacuum, atmosphere::selectable,
+                                     dispersion::scaled_density<atmosphere::us76, 4>>;
 TYPED_TEST_SUITE(AtmosphereConformance, atmospheres);
+
+TYPED_TEST(AtmosphereConformance, ModelsTheConcept) { static_assert(atmosphere::model<TypeParam>); }
+
+TYPED_TEST(AtmosphereConformance, KinksAscendInsideTheModel) {
+  if constexpr (TypeParam::has_kinks) {
+    const TypeParam a{};
+    const auto kinks = a.kinks();
+    for (std::size_t k = 0; k < kinks.size(); ++k) {
+      EXPECT_GE(kinks[k], 0.0) << k;
+      if (k > 0) {
+        EXPECT_GT(kinks[k], kinks[k - 1]) << k;
+      }
+    }
+  }
+}
 
 TYPED_TEST(AtmosphereConformance, NonNegativeNonIncreasingAndContinuous) {
   const TypeParam a{};

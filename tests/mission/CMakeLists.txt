@@ -19,3 +19,5 @@ lvtraj_add_test(test_mission_targets targets_test.cpp)
 lvtraj_add_test(test_mission_sensitivity sensitivity_test.cpp)
 # The hybrid method's problems (resumed start, the costate-free law's states): their own translation unit.
 lvtraj_add_test(test_mission_hybrid_sensitivity hybrid_sensitivity_test.cpp)
+# The conformance suites of the mission concepts (targets, objectives, start policies, control parts): no flight.
+lvtraj_add_test(test_mission_conformance conformance_test.cpp)
