@@ -21,6 +21,7 @@
 #include "lvtraj/vehicle/vehicle.hpp"
 
 #include "lvtraj/dynamics/cartesian.hpp"
+#include "lvtraj/dynamics/concepts.hpp"
 #include "lvtraj/dynamics/environment.hpp"
 #include "lvtraj/dynamics/forces.hpp"
 #include "lvtraj/dynamics/inertial_orbit_plane.hpp"
@@ -33,6 +34,7 @@
 #include "lvtraj/control/steering.hpp"
 
 #include "lvtraj/simulate/fly.hpp"
+#include "lvtraj/simulate/initial_condition.hpp"
 #include "lvtraj/simulate/options.hpp"
 #include "lvtraj/simulate/path.hpp"
 #include "lvtraj/simulate/result.hpp"
@@ -50,6 +52,7 @@
 #include "lvtraj/mission/problem.hpp"
 #include "lvtraj/mission/solve.hpp"
 #include "lvtraj/mission/start.hpp"
+#include "lvtraj/mission/steering_parts.hpp"
 #include "lvtraj/mission/targets.hpp"
 
 #include "lvtraj/io/output_files.hpp"
