@@ -5,7 +5,7 @@
 /// right-hand side (simulate/rhs.hpp) by an odeint controlled stepper in a hand-written stepping loop. The last
 /// step of a sub-phase is shortened to land exactly on its end, so no step straddles an ignition, a burnout, a
 /// jettison or a coast end; the event's jettison is then applied to the mass and the next sub-phase starts. A
-/// fairing jettison and the steering law's `breakpoints()` (if it has them: the pitch program's knots) are landed
+/// fairing jettison and the steering law's `breakpoints()` (a law with traits.breakpoints: the pitch program's knots) are landed
 /// on the same way. A fairing whose jettison time is at or before a phase start is jettisoned there. The flight
 /// stops with a status on ground impact, a non-finite state, a collapsed step, the step limit or the sample limit.
 ///
@@ -41,7 +41,9 @@
 
 #include "lvtraj/control/steering.hpp"
 #include "lvtraj/dynamics/cartesian.hpp"
+#include "lvtraj/dynamics/concepts.hpp"
 #include "lvtraj/dynamics/environment.hpp"
+#include "lvtraj/dynamics/orbital_elements.hpp"
 #include "lvtraj/simulate/fairing_rule.hpp"
 #include "lvtraj/simulate/initial_condition.hpp"
 #include "lvtraj/simulate/kink_predictor.hpp"
@@ -57,6 +59,10 @@
 
 namespace lvtraj::simulate {
 
+/// What fly<Formulation>(vehicle, env, steering, ...) returns.
+template <class Formulation, class Vehicle, class Steering>
+using flight_result_of = flight_result<state_size<Formulation, Steering>, Vehicle::max_events>;
+
 namespace detail {
 
 template <class Formulation, class Stepper, class Vehicle, class Atmosphere, class Steering>
@@ -67,7 +73,7 @@ class flight {
   using result_type = flight_result<n, Vehicle::max_events>;
   using stepper_type = decltype(Stepper::template make<state_type>(1.0, 1.0));
   static constexpr std::size_t max_breakpoints = [] {
-    if constexpr (requires(const Steering& s) { s.breakpoints(); })
+    if constexpr (Steering::traits.breakpoints)
       return std::tuple_size_v<std::decay_t<decltype(std::declval<const Steering&>().breakpoints())>>;
     else
       return std::size_t{0};
@@ -90,7 +96,7 @@ class flight {
     chart_.start(c0, t_, env_.planet, opt_.planet_fixed_min_horizontal_speed, x_);
     const double r0 = c0.position.norm();
     kinks_.start(r0, c0.position.dot(c0.velocity) / r0);
-    if constexpr (requires { steering_.initial_extra(); }) {  // else initial_extra_at(), when the first phase starts
+    if constexpr (Steering::traits.start == control::extra_start::fixed) {  // else initial_extra_at(), when the first phase starts
       const auto e = steering_.initial_extra();
       for (int j = 0; j < Steering::extra_states; ++j) x_[Formulation::size + j] = e[j];
     }
@@ -170,7 +176,7 @@ class flight {
     // program), so that no step straddles a mass or a control discontinuity.
     std::array<double, max_breakpoints + 1> cuts{};
     std::size_t n = 0;
-    if constexpr (requires { steering_.breakpoints(); })
+    if constexpr (Steering::traits.breakpoints)
       for (const double b : steering_.breakpoints())
         if (b > t_ && b < t_end) cuts[n++] = b;
     const double fairing_time = vehicle_.payload_fairing.jettison_time;
@@ -202,8 +208,8 @@ class flight {
   /// initial_extra_at), then its on_phase_start hook (control::by_phase starts a segment's law there).
   template <class Aero>
   void start_steering(const vehicle::phase<Aero>& ph) {
-    constexpr bool at_start = requires(const control::steering_context<double>& c) { steering_.initial_extra_at(c); };
-    constexpr bool hook = requires(const control::steering_context<double>& c, double* e) { steering_.on_phase_start(c, e); };
+    constexpr bool at_start = Steering::traits.start == control::extra_start::from_state;
+    constexpr bool hook = Steering::traits.phase_hook;
     if constexpr (at_start || hook) {
       double* extra = x_.data() + Formulation::size;
       const auto ctx = chart_.cartesian() ? startup_rhs_for<Aero>{&env_, &ph.propulsion, ph.aero, &steering_, nullptr, phase_, t_}.context_at(x_, t_)
@@ -365,14 +371,14 @@ class flight {
 /// Flies `vehicle` in `env` under `steering`, in the coordinates of `Formulation` (dynamics::inertial_orbit_plane,
 /// dynamics::planet_fixed or dynamics::cartesian), with the odeint stepper policy `Stepper`.
 /// Throws lvtraj::invalid_input for a meaningless vehicle, site or option, before flying.
-template <class Formulation, class Stepper = dormand_prince5, class Vehicle, class Atmosphere, class Steering>
+template <dynamics::formulation Formulation, class Stepper = dormand_prince5, class Vehicle, class Atmosphere, class Steering>
 [[nodiscard]] auto fly(const Vehicle& vehicle, const dynamics::environment<Atmosphere>& env, const Steering& steering,
                        const options& opt = {}, const std::optional<initial_condition>& ic = std::nullopt) {
   static_assert(control::steering_law<Steering>, "the steering argument does not model lvtraj::control::steering_law");
   opt.validate();
   env.validate();
   vehicle.validate();
-  if constexpr (requires { steering.validate(); }) steering.validate();
+  steering.validate();
   if (ic) {
     check::finite("initial_condition.time", ic->time);
     if (!ic->state.position.allFinite() || !ic->state.velocity.allFinite())

@@ -5,17 +5,10 @@
 /// before each step, lets it shorten the step to the predicted crossing of a kink altitude (`kinks()`: US76's
 /// layer bases). simulate/sensitivity.hpp differentiates the same prediction.
 #include <cmath>
-#include <concepts>
 #include <limits>
 #include <span>
 
 namespace lvtraj::simulate::detail {
-
-/// An atmosphere that lists the altitudes of its kinks (atmosphere/concepts.hpp).
-template <class A>
-concept has_kinks = requires(const A& a) {
-  { a.kinks() } -> std::convertible_to<std::span<const double>>;
-};
 
 class kink_predictor {
  public:
@@ -40,7 +33,7 @@ class kink_predictor {
   /// would cross one (then `last`, that it ends a segment, is cleared) and returns the kink's altitude, else NaN.
   template <class Atmosphere>
   double shorten(const Atmosphere& atmosphere, double planet_radius, double& dt, bool& last) const {
-    if constexpr (has_kinks<Atmosphere>) {
+    if constexpr (Atmosphere::has_kinks) {  // it lists its kinks' altitudes (atmosphere/concepts.hpp)
       if (enabled_) {
         double kink = 0.0;
         const double tau = time_to_kink(atmosphere.kinks(), planet_radius, dt, kink);

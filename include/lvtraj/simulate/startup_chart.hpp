@@ -7,22 +7,13 @@
 /// which is exact. A flight that meets a singularity later (a vertical fall, an orbit plane turned equatorial)
 /// goes back to the Cartesian chart there (`singular()`). The flight (simulate/fly.hpp) reports event and final
 /// states in the formulation's coordinates all the same (`in_formulation`).
-#include <concepts>
 #include <Eigen/Core>
 
 #include "lvtraj/dynamics/cartesian.hpp"
+#include "lvtraj/dynamics/concepts.hpp"
 #include "lvtraj/earth/spherical.hpp"
 
 namespace lvtraj::simulate::detail {
-
-/// A formulation with singular regions: `regular(c, planet, speed)` says where it may take over from the Cartesian
-/// chart, `singular(x, speed / 2)` (on its own state, cheap: checked after every step) where it must hand back.
-template <class F>
-concept has_startup_chart = requires(const dynamics::cartesian_state& c, const earth::spherical& e,
-                                     const Eigen::Matrix<double, F::size, 1>& x) {
-  { F::regular(c, e, 1.0) } -> std::same_as<bool>;
-  { F::singular(x, 1.0) } -> std::same_as<bool>;
-};
 
 /// The chart of a flight's state (with the steering law's own states after the formulation's, in either chart).
 /// `min_speed` is options.planet_fixed_min_horizontal_speed. A formulation without singular regions is always in
@@ -34,7 +25,7 @@ class startup_chart {
   template <class State>
   void start(const dynamics::cartesian_state& c0, double t, const earth::spherical& e, double min_speed, State& x) {
     cartesian_ = false;
-    if constexpr (has_startup_chart<Formulation>) cartesian_ = !Formulation::regular(c0, e, min_speed);
+    if constexpr (Formulation::startup_chart) cartesian_ = !Formulation::regular(c0, e, min_speed);
     if (cartesian_) dynamics::cartesian::from_cartesian(c0, t, e, x);
     else Formulation::from_cartesian(c0, t, e, x);
   }
@@ -70,7 +61,7 @@ class startup_chart {
   template <class State, class BeforeLeavingCartesian>
   bool step_accepted(State& x, double t, const earth::spherical& e, double min_speed,
                      BeforeLeavingCartesian&& before_leaving_cartesian) {
-    if constexpr (has_startup_chart<Formulation>) {
+    if constexpr (Formulation::startup_chart) {
       if (cartesian_) {
         const auto c = dynamics::cartesian::to_cartesian(x, t, e);
         if (Formulation::regular(c, e, min_speed)) {
