@@ -14,7 +14,7 @@
 #include "lvtraj/control/linear_tangent.hpp"
 #include "lvtraj/mission/max_payload.hpp"
 #include "lvtraj/mission/problem.hpp"
-#include "lvtraj/vehicles/gto_demo.hpp"
+#include "lvtraj/missions/gto_demo.hpp"
 #include "lvtraj/vehicles/vls1.hpp"
 
 namespace {
@@ -194,7 +194,7 @@ TYPED_TEST(StartPolicyLaws, PureAndReachable) {
 
 using tangent_maker = control::linear_tangent (*)(std::span<const double>);
 using tangent_program = mission::law_program<control::linear_tangent, tangent_maker>;
-using table_program = vehicles::gto_demo::steering<5>;
+using table_program = missions::gto_demo::steering<5>;
 using phased_t = mission::phased_program<mission::polynomial_pitch_program, tangent_program>;
 
 tangent_program tangent() {
@@ -225,7 +225,7 @@ table_program sample_part<table_program>() {
     hi[k] = k < 5 ? 90.0 : 20.0;
     typical[k] = k < 5 ? 10.0 : 1.0;
   }
-  return {vehicles::gto_demo::table_from_parameters<5>{}, lo, hi, typical};
+  return {missions::gto_demo::table_from_parameters<5>{}, lo, hi, typical};
 }
 template <>
 phased_t sample_part<phased_t>() {
@@ -330,7 +330,7 @@ TYPED_TEST(ControlPartConformance, ItsKindActsOnTheFlight) {
 // --- parameterisations: controls<Parts...> for a vehicle ---------------------------------------------------------
 
 static_assert(mission::parameterisation_for<mission::direct_controls<vls1::coast_index>, vls1_t>);
-static_assert(mission::parameterisation_for<vehicles::gto_demo::controls<5>, vehicles::gto_demo::type>);
+static_assert(mission::parameterisation_for<missions::gto_demo::controls<5>, vehicles::gto_demo::type>);
 static_assert(mission::parameterisation_for<mission::controls<mission::costate_free_program, mission::coast_variable<3>,
                                                               mission::final_burn_variable<4>>, vls1_t>);
 static_assert(mission::parameterisation_for<mission::controls<phased_t, mission::payload_variable>, vls1_t>);

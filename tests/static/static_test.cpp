@@ -23,7 +23,7 @@
 #include "lvtraj/mission/max_payload.hpp"
 #include "lvtraj/mission/sensitivity.hpp"
 #include "lvtraj/simulate/rhs.hpp"
-#include "lvtraj/vehicles/gto_demo.hpp"
+#include "lvtraj/missions/gto_demo.hpp"
 #include "lvtraj/vehicles/vls1.hpp"
 
 namespace {
@@ -216,7 +216,7 @@ using tangent_part = mission::law_program<control::linear_tangent, control::line
 template <class Controls, class Target = mission::circular_orbit, class Start = mission::from_pad>
 using vls1_problem = mission::trajectory_problem<dynamics::inertial_orbit_plane, vls1_t, atmosphere::us76, Controls, Target,
                                                  mission::maximum_payload, Start>;
-static_assert(replayed<direct_problem> && replayed<vehicles::gto_demo::problem>);
+static_assert(replayed<direct_problem> && replayed<missions::gto_demo::problem>);
 static_assert(replayed<vls1_problem<mission::controls<mission::payload_variable, mission::costate_free_program, mission::coast_variable<3>>,
                                     mission::circular_orbit, mission::after_lower_flight<control::polynomial_pitch>>>);
 static_assert(!replayed<vls1_problem<mission::controls<mission::payload_variable, tangent_part>>>);  // its maker: double only
