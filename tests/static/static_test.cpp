@@ -26,6 +26,8 @@
 #include "lvtraj/missions/gto_demo.hpp"
 #include "lvtraj/vehicles/vls1.hpp"
 
+#include "payload_part.hpp"
+
 namespace {
 
 using namespace lvtraj;
@@ -88,16 +90,6 @@ long double rhs_long_double() {
 
 namespace misspelt {
 
-/// A payload part whose apply() is misspelt (tests/static/misspelt_part.cpp makes a problem of it: a compile error).
-struct aply_payload {
-  static constexpr mission::control_kind kind = mission::control_kind::vehicle;
-  static constexpr int size = 1;
-  template <class V> std::array<double, 1> lower(const V&) const { return {0.0}; }
-  template <class V> std::array<double, 1> upper(const V&) const { return {1e4}; }
-  template <class V> std::array<double, 1> scale(const V&) const { return {100.0}; }
-  static std::string_view name(int) { return "payload_kg"; }
-  template <class V> void aply(const double* x, V& v) const { v.payload_mass = x[0]; }
-};
 /// A launch-delay part whose delay() is misspelt.
 struct dealy_part : mission::payload_variable {
   static constexpr mission::control_kind kind = mission::control_kind::launch_delay;
@@ -179,12 +171,12 @@ template <class... Args>
 concept problem_of = requires { typename mission::trajectory_problem<Args...>; };
 
 using pitch_part = mission::polynomial_pitch_program;
-static_assert(mission::control_part<misspelt::aply_payload>);  // what needs no vehicle is there
-static_assert(!mission::control_part_for<misspelt::aply_payload, vls1_t>);
-static_assert(!mission::parameterisation_for<mission::controls<misspelt::aply_payload, pitch_part>, vls1_t>);
+static_assert(mission::control_part<::misspelt::aply_payload>);  // what needs no vehicle is there
+static_assert(!mission::control_part_for<::misspelt::aply_payload, vls1_t>);
+static_assert(!mission::parameterisation_for<mission::controls<::misspelt::aply_payload, pitch_part>, vls1_t>);
 static_assert(problem_of<dynamics::inertial_orbit_plane, vls1_t, atmosphere::us76, mission::controls<mission::payload_variable, pitch_part>,
                          mission::circular_orbit, mission::maximum_payload>);
-static_assert(!problem_of<dynamics::inertial_orbit_plane, vls1_t, atmosphere::us76, mission::controls<misspelt::aply_payload, pitch_part>,
+static_assert(!problem_of<dynamics::inertial_orbit_plane, vls1_t, atmosphere::us76, mission::controls<::misspelt::aply_payload, pitch_part>,
                           mission::circular_orbit, mission::maximum_payload>);
 static_assert(!mission::control_part<misspelt::dealy_part> && !mission::control_part<misspelt::steering_typ_part>);
 static_assert(!mission::control_part<misspelt::phase_part> && !mission::control_part<misspelt::kindless_part>);
